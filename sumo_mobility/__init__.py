@@ -1,0 +1,7 @@
+"""sumo_mobility: the internal-factor driveline model of vehicular mobility, for SUMO."""
+
+from .params import (EngineParams, GovernorParams, ModelParams, TransmissionParams,  # noqa: F401
+                     VehicleParams)
+from .presets import get as preset  # noqa: F401
+
+__version__ = "0.1.0"
