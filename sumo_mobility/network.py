@@ -1,0 +1,337 @@
+"""IRI on SUMO networks, offline: read, validate, apply and map survey data onto edges.
+
+IRI lives on each edge as ``<param key="iri" value="…"/>`` [m/km].  This module
+reads networks with sumolib and writes them with netconvert; it never imports
+libsumo, so it works without a running simulation.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+import pandas as pd
+
+IRI_KEY = "iri"
+IRI_MAX_M_PER_KM = 20.0
+#: Vehicle classes whose edges need an IRI (footpaths, rail and the like do not).
+ROAD_CLASSES = ("passenger", "private", "taxi", "bus", "coach", "delivery", "truck", "trailer",
+                "motorcycle", "moped", "evehicle", "emergency", "authority", "army", "vip",
+                "hov", "custom1", "custom2")
+DEFAULT_MATCH_DISTANCE_M = 15.0
+
+
+class NetworkError(ValueError):
+    """A network, or IRI data for one, that can't be used; the message names file and value."""
+
+
+def sumo_binary(name: str) -> str:
+    """Path of a SUMO program (netconvert, sumo) from the eclipse-sumo package or the PATH."""
+    try:
+        import sumo
+        exe = Path(sumo.SUMO_HOME) / "bin" / name
+        if exe.exists():
+            return str(exe)
+    except ImportError:
+        pass
+    found = shutil.which(name)
+    if not found:
+        raise NetworkError(f"SUMO program {name!r} not found (install eclipse-sumo)")
+    return found
+
+
+def load_net(path):
+    """The sumolib network at ``path``; a missing or malformed file is a ``NetworkError``."""
+    import sumolib
+    path = Path(path)
+    if not path.is_file():
+        raise NetworkError(f"{path}: network file not found")
+    try:
+        return sumolib.net.readNet(str(path), withPrograms=False)
+    except Exception as exc:  # sumolib raises SAX and assorted errors on bad XML
+        raise NetworkError(f"{path}: not a readable SUMO network ({type(exc).__name__}: {exc})") \
+            from exc
+
+
+def _orig_id(edge) -> str | None:
+    oid = edge.getParam("origId")
+    if oid is None:
+        for lane in edge.getLanes():
+            oid = lane.getParam("origId")
+            if oid is not None:
+                break
+    return oid
+
+
+def _osm_way(edge_id: str, orig_id: str | None) -> str:
+    """The OSM way id behind an edge: origId if present, else the id without '-' and '#n'."""
+    base = orig_id.split()[0] if orig_id else edge_id
+    return base.lstrip("-").split("#")[0]
+
+
+def parse_iri(raw, where: str) -> float:
+    """A validated IRI [m/km] from a raw value; ``where`` says which file and edge it came from."""
+    try:
+        value = float(raw)
+    except (TypeError, ValueError):
+        raise NetworkError(f"{where}: IRI {raw!r} is not a number") from None
+    if not math.isfinite(value):
+        raise NetworkError(f"{where}: IRI {raw!r} is not a finite number")
+    if value < 0:
+        raise NetworkError(f"{where}: IRI {value!r} is negative")
+    if value > IRI_MAX_M_PER_KM:
+        raise NetworkError(f"{where}: IRI {value!r} is above {IRI_MAX_M_PER_KM:g} m/km")
+    return value
+
+
+def edge_table(net_path) -> pd.DataFrame:
+    """One row per normal edge: id, length, speed limit, lanes, road flag, IRI (NaN if none)."""
+    net = load_net(net_path)
+    rows = []
+    for e in net.getEdges():
+        raw = e.getParam(IRI_KEY)
+        iri = np.nan if raw is None else parse_iri(raw, f"{net_path}: edge {e.getID()!r}")
+        oid = _orig_id(e)
+        rows.append({"edge_id": e.getID(), "length_m": e.getLength(), "speed_m_s": e.getSpeed(),
+                     "lanes": e.getLaneNumber(),
+                     "road": any(e.allows(c) for c in ROAD_CLASSES),
+                     "iri_m_per_km": iri, "orig_id": oid, "osm_way_id": _osm_way(e.getID(), oid),
+                     "name": e.getName() or ""})
+    return pd.DataFrame(rows)
+
+
+def read_iri_csv(path) -> pd.DataFrame:
+    """An ``edge_id,iri_m_per_km`` CSV, validated row by row (file, line, value in errors)."""
+    path = Path(path)
+    if not path.is_file():
+        raise NetworkError(f"{path}: IRI CSV not found")
+    df = pd.read_csv(path, dtype={"edge_id": str})
+    missing = [c for c in ("edge_id", "iri_m_per_km") if c not in df.columns]
+    if missing:
+        raise NetworkError(f"{path}: missing column(s) {missing}; has {list(df.columns)}")
+    values = [parse_iri(v, f"{path}: line {i + 2}, edge {e!r}")
+              for i, (e, v) in enumerate(zip(df["edge_id"], df["iri_m_per_km"]))]
+    dup = df["edge_id"][df["edge_id"].duplicated()].unique().tolist()
+    if dup:
+        raise NetworkError(f"{path}: edge id(s) listed twice: {dup[:20]}")
+    return pd.DataFrame({"edge_id": df["edge_id"].astype(str), "iri_m_per_km": values})
+
+
+def check_known(edges: pd.DataFrame, ids, source: str) -> None:
+    unknown = sorted(set(map(str, ids)) - set(edges["edge_id"]))
+    if unknown:
+        more = f" (and {len(unknown) - 20} more)" if len(unknown) > 20 else ""
+        raise NetworkError(f"{source}: {len(unknown)} edge id(s) not in the network: "
+                           f"{unknown[:20]}{more}")
+
+
+def resolve_iri(edges: pd.DataFrame, net_path, *, csv=None, override=None, default=None,
+                scale: float = 1.0) -> pd.Series:
+    """The IRI [m/km] of every edge for a run, indexed by edge id.
+
+    Precedence: ``override`` (a mapping) over ``csv`` (a file) over the network's own
+    params; edges that still have none take ``default``, else the run stops with an
+    error listing them.  ``scale`` multiplies the result (what-if studies).
+    """
+    iri = edges.set_index("edge_id")["iri_m_per_km"].copy()
+    if csv is not None:
+        table = read_iri_csv(csv)
+        check_known(edges, table["edge_id"], str(csv))
+        iri.loc[table["edge_id"].to_numpy()] = table["iri_m_per_km"].to_numpy()
+    if override:
+        check_known(edges, override.keys(), "iri.override")
+        for k, v in override.items():
+            iri.loc[str(k)] = parse_iri(v, f"iri.override, edge {k!r}")
+    need = edges.set_index("edge_id")["road"]
+    lacking = iri.index[iri.isna() & need]
+    if len(lacking):
+        if default is None:
+            more = f" (and {len(lacking) - 20} more)" if len(lacking) > 20 else ""
+            raise NetworkError(
+                f"{net_path}: {len(lacking)} road edge(s) have no IRI and no default is set: "
+                f"{list(lacking[:20])}{more}")
+        iri.loc[lacking] = parse_iri(default, "iri.default_m_per_km")
+    if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale >= 0):
+        raise NetworkError(f"iri.scale must be a number >= 0, got {scale!r}")
+    iri = iri.fillna(0.0) * scale
+    too_high = iri[iri > IRI_MAX_M_PER_KM]
+    if len(too_high):
+        raise NetworkError(f"iri.scale={scale!r} puts edge {too_high.index[0]!r} at "
+                           f"{too_high.iloc[0]:.2f} m/km, above {IRI_MAX_M_PER_KM:g}")
+    return iri
+
+
+def write_patch(iri: pd.DataFrame, path: Path) -> Path:
+    """A plain-XML edge patch that sets the ``iri`` param of each listed edge."""
+    with open(path, "w") as f:
+        f.write("<edges>\n")
+        for e, v in zip(iri["edge_id"], iri["iri_m_per_km"]):
+            f.write(f'    <edge id={quoteattr(str(e))}><param key="{IRI_KEY}" '
+                    f'value="{v:.6g}"/></edge>\n')
+        f.write("</edges>\n")
+    return path
+
+
+def apply_iri(net_path, iri: pd.DataFrame, out_path) -> Path:
+    """Write ``net_path`` with the IRI of ``iri`` (edge_id, iri_m_per_km) to ``out_path``.
+
+    Goes through netconvert's patch mechanism (``netconvert -s NET -e patch.edg.xml``),
+    so the network is otherwise left as SUMO built it.
+    """
+    net_path, out_path = Path(net_path), Path(out_path)
+    edges = edge_table(net_path)
+    check_known(edges, iri["edge_id"], "IRI table")
+    for e, v in zip(iri["edge_id"], iri["iri_m_per_km"]):
+        parse_iri(v, f"IRI table, edge {e!r}")
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        patch = write_patch(iri, Path(tmp) / "iri.edg.xml")
+        cmd = [sumo_binary("netconvert"), "-s", str(net_path), "-e", str(patch),
+               "-o", str(out_path), "--no-warnings", "true"]
+        run = subprocess.run(cmd, capture_output=True, text=True)
+    if run.returncode != 0:
+        raise NetworkError(f"netconvert failed on {net_path}: {run.stderr.strip()[-2000:]}")
+    return out_path
+
+
+@dataclass(frozen=True)
+class MatchReport:
+    """What mapping survey data onto a network did."""
+
+    per_edge: pd.DataFrame  # edge_id, iri_m_per_km, n_points, weight_m
+    points_total: int
+    points_matched: int
+    edges_without_data: list
+
+    def summary(self) -> str:
+        return (f"{self.points_matched} of {self.points_total} points matched to "
+                f"{len(self.per_edge)} edges; {len(self.edges_without_data)} road edges got none")
+
+
+def _segments(net, edge_ids):
+    starts, ends, owner = [], [], []
+    for i, eid in enumerate(edge_ids):
+        shape = np.asarray(net.getEdge(eid).getShape(), float)
+        starts.append(shape[:-1])
+        ends.append(shape[1:])
+        owner.append(np.full(len(shape) - 1, i))
+    return np.concatenate(starts), np.concatenate(ends), np.concatenate(owner)
+
+
+def _nearest_segments(xy, a, b, heading=None, seg_heading=None, max_angle_deg=60.0):
+    """Index of and distance to the nearest segment of each point (vectorised, chunked)."""
+    d = b - a
+    len2 = np.maximum((d ** 2).sum(1), 1e-12)
+    best = np.full(len(xy), -1)
+    best_dist = np.full(len(xy), np.inf)
+    cos_max = math.cos(math.radians(max_angle_deg))
+    for lo in range(0, len(xy), 512):
+        p = xy[lo:lo + 512, None, :]
+        t = np.clip(((p - a) * d).sum(-1) / len2, 0.0, 1.0)
+        dist = np.hypot(*(a + t[..., None] * d - p).transpose(2, 0, 1))
+        if heading is not None:
+            h = heading[lo:lo + 512]
+            agree = (h[:, None, :] * seg_heading[None]).sum(-1) >= cos_max
+            # points without a heading (NaN) may take any direction
+            dist = np.where(agree | np.isnan(h[:, :1]), dist, np.inf)
+        j = dist.argmin(1)
+        best[lo:lo + 512] = j
+        best_dist[lo:lo + 512] = dist[np.arange(len(j)), j]
+    return best, best_dist
+
+
+def _point_weights_and_heading(points: pd.DataFrame, xy: np.ndarray):
+    """Length each point stands for [m] and its unit heading, from survey order if known."""
+    n = len(points)
+    weight = np.ones(n)
+    heading = np.full((n, 2), np.nan)
+    if "trip" not in points.columns:
+        return weight, heading
+    for _, idx in points.groupby("trip", sort=False).indices.items():
+        idx = np.sort(idx) if "trip_dist_m" not in points.columns else \
+            idx[np.argsort(points["trip_dist_m"].to_numpy()[idx], kind="stable")]
+        p = xy[idx]
+        if len(idx) < 2:
+            continue
+        step = np.diff(p, axis=0)
+        gap = np.hypot(step[:, 0], step[:, 1])
+        # each point stands for half the gap on either side, gaps over 50 m are survey breaks
+        g = np.where(gap <= 50.0, gap, 0.0)
+        weight[idx] = np.concatenate([[0], g / 2]) + np.concatenate([g / 2, [0]])
+        fwd = np.vstack([step, step[-1:]])
+        norm = np.hypot(fwd[:, 0], fwd[:, 1])[:, None]
+        heading[idx] = np.where(norm > 0, fwd / np.maximum(norm, 1e-9), np.nan)
+    weight = np.where(weight > 0, weight, 1.0)
+    return weight, heading
+
+
+def iri_from_points(net_path, points: pd.DataFrame,
+                    max_distance_m: float = DEFAULT_MATCH_DISTANCE_M) -> MatchReport:
+    """Map IRI points to the nearest edge within ``max_distance_m`` and average per edge.
+
+    Points have ``lat``/``lon`` (converted through the network's own projection) or
+    ``x``/``y`` in network coordinates, and ``iri_m_per_km``.  With a ``trip`` column
+    (and ``trip_dist_m``) the survey order gives each point a heading, and a point only
+    matches an edge running the same way (within 60°), so the two directions of a road
+    are told apart; it also gives each point the length of road it stands for, the
+    weight of the per-edge mean.  Without it every point weighs the same.
+    """
+    if "iri_m_per_km" not in points.columns:
+        raise NetworkError(f"points: need an 'iri_m_per_km' column; have {list(points.columns)}")
+    net = load_net(net_path)
+    if {"x", "y"} <= set(points.columns):
+        xy = points[["x", "y"]].to_numpy(float)
+    elif {"lat", "lon"} <= set(points.columns):
+        try:
+            x, y = net.convertLonLat2XY(points["lon"].to_numpy(float),
+                                        points["lat"].to_numpy(float))
+        except RuntimeError as exc:
+            raise NetworkError(f"{net_path}: {exc}") from exc
+        xy = np.column_stack([x, y])
+    else:
+        raise NetworkError("points: need lat/lon or x/y columns")
+    iri = np.array([parse_iri(v, f"points: row {i + 2}") for i, v in
+                    enumerate(points["iri_m_per_km"])])
+    edges = edge_table(net_path)
+    road = edges[edges["road"]]["edge_id"].tolist()
+    a, b, owner = _segments(net, road)
+    seg_dir = (b - a) / np.maximum(np.hypot(*(b - a).T), 1e-9)[:, None]
+    weight, heading = _point_weights_and_heading(points, xy)
+    seg, dist = _nearest_segments(xy, a, b, heading, seg_dir)
+    ok = dist <= max_distance_m
+    per = pd.DataFrame({"edge_id": np.asarray(road)[owner[seg[ok]]], "iri": iri[ok],
+                        "w": weight[ok]})
+    per["wi"] = per["iri"] * per["w"]
+    g = per.groupby("edge_id").agg(wi=("wi", "sum"), w=("w", "sum"), n=("iri", "size"))
+    out = pd.DataFrame({"edge_id": g.index, "iri_m_per_km": (g["wi"] / g["w"]).to_numpy(),
+                        "n_points": g["n"].to_numpy(), "weight_m": g["w"].to_numpy()})
+    without = sorted(set(road) - set(out["edge_id"]))
+    return MatchReport(out.reset_index(drop=True), len(points), int(ok.sum()), without)
+
+
+def iri_from_ways(net_path, ways: pd.DataFrame, value_column: str | None = None) -> MatchReport:
+    """Join IRI per OSM way onto the edges built from it (``origId``, or the edge id's base)."""
+    if "osm_way_id" not in ways.columns:
+        raise NetworkError(f"ways: need an 'osm_way_id' column; have {list(ways.columns)}")
+    col = value_column or next((c for c in ("iri_m_per_km", "iri_mean") if c in ways.columns),
+                               None)
+    if col is None or col not in ways.columns:
+        raise NetworkError(f"ways: need an 'iri_m_per_km' or 'iri_mean' column; "
+                           f"have {list(ways.columns)}")
+    table = dict(zip(ways["osm_way_id"].astype(str), ways[col]))
+    edges = edge_table(net_path)
+    road = edges[edges["road"]]
+    hit = road[road["osm_way_id"].isin(table)]
+    out = pd.DataFrame({"edge_id": hit["edge_id"].to_numpy(),
+                        "iri_m_per_km": [parse_iri(table[w], f"ways: osm_way_id {w}")
+                                         for w in hit["osm_way_id"]],
+                        "n_points": 1, "weight_m": hit["length_m"].to_numpy()})
+    used = set(hit["osm_way_id"])
+    return MatchReport(out, len(ways), sum(1 for w in table if w in used),
+                       sorted(set(road["edge_id"]) - set(out["edge_id"])))

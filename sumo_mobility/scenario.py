@@ -1,0 +1,332 @@
+"""Scenario files (TOML) → validated, frozen :class:`Scenario`.
+
+Paths in a scenario file are relative to the file.  Every key is checked: a typo
+or an unknown key is an error that names it (and suggests the likely one).
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python 3.10
+    import tomli as tomllib
+
+from . import presets
+from .params import ModelParams
+
+PEDAL_MODES = ("constant", "driver")
+
+
+class ScenarioError(ValueError):
+    """A scenario that can't be run; the message names the file, the key and the value."""
+
+
+@dataclass(frozen=True)
+class Corridor:
+    """A named, ordered list of edges; or from- and to-edges with the route between them."""
+
+    name: str
+    edges: tuple = ()
+    from_edge: str | None = None
+    to_edge: str | None = None
+
+
+@dataclass(frozen=True)
+class VehicleSpec:
+    preset: str = "paper"
+    overrides: tuple = ()  # (name, value) pairs, flat ModelParams names
+
+    def model(self) -> ModelParams:
+        return presets.get(self.preset, **dict(self.overrides))
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """Everything one run needs; a run is a function of this and nothing else."""
+
+    name: str
+    source: Path | None
+    net: Path
+    routes: tuple
+    additional: tuple = ()
+    sumocfg: Path | None = None
+    step_length_s: float = 1.0
+    begin_s: float = 0.0
+    end_s: float = 3600.0
+    seed: int = 42
+    time_to_teleport_s: float = 300.0
+    sumo_args: tuple = ()
+    iri_csv: Path | None = None
+    iri_default_m_per_km: float | None = None
+    iri_scale: float = 1.0
+    iri_override: tuple = ()  # (edge_id, value)
+    vehicle: VehicleSpec = field(default_factory=VehicleSpec)
+    vehicle_types: tuple = ()  # (vtype id, VehicleSpec)
+    pedal_mode: str = "constant"
+    pedal_force_N: float = 100.0
+    pedal_types: tuple = ()  # (vtype id, force [N])
+    driver_gain_N_per_m_s: float = 40.0
+    pedal_max_N: float = 200.0
+    controller: bool = True
+    corridors: tuple = ()
+    output_dir: Path | None = None
+    vehroute_exit_times: bool = False
+
+    def model_for_type(self, vtype: str) -> ModelParams:
+        return dict(self.vehicle_types).get(vtype, self.vehicle).model()
+
+
+SCHEMA = {
+    "name": str,
+    "sumo": {"config": str, "net": str, "routes": list, "additional": list,
+             "step_length_s": float, "begin_s": float, "end_s": float, "seed": int,
+             "time_to_teleport_s": float, "args": list},
+    "iri": {"csv": str, "default_m_per_km": float, "scale": float, "override": dict},
+    "vehicle": {"preset": str, "overrides": dict, "types": dict},
+    "pedal": {"mode": str, "force_N": float, "types": dict, "driver_gain_N_per_m_s": float,
+              "max_N": float},
+    "controller": {"enabled": bool},
+    "corridors": list,
+    "output": {"dir": str, "vehroute_exit_times": bool},
+}
+CORRIDOR_KEYS = {"name": str, "edges": list, "from": str, "to": str}
+TYPE_KEYS = {"preset": str, "overrides": dict}
+
+
+def _where(src, key):
+    return f"{src}: {key}"
+
+
+def _check_keys(table: dict, allowed: dict, src, prefix: str) -> None:
+    for key in table:
+        if key not in allowed:
+            hint = difflib.get_close_matches(key, list(allowed), n=1)
+            also = f" (did you mean {prefix}{hint[0]!r}?)" if hint else ""
+            raise ScenarioError(f"{src}: unknown key {prefix}{key!r}{also}; "
+                                f"known: {sorted(allowed)}")
+
+
+def _typed(value, kind, src, key):
+    if kind is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)) \
+                or not math.isfinite(value):
+            raise ScenarioError(f"{_where(src, key)} must be a number, got {value!r}")
+        return float(value)
+    if kind is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ScenarioError(f"{_where(src, key)} must be an integer, got {value!r}")
+        return value
+    if not isinstance(value, kind):
+        raise ScenarioError(f"{_where(src, key)} must be a {kind.__name__}, got {value!r}")
+    return value
+
+
+def _validate(raw: dict, src) -> None:
+    _check_keys(raw, SCHEMA, src, "")
+    for section, spec in SCHEMA.items():
+        if section not in raw:
+            continue
+        if isinstance(spec, dict):
+            if not isinstance(raw[section], dict):
+                raise ScenarioError(f"{src}: [{section}] must be a table, got {raw[section]!r}")
+            _check_keys(raw[section], spec, src, f"{section}.")
+            for k, kind in spec.items():
+                if k in raw[section]:
+                    raw[section][k] = _typed(raw[section][k], kind, src, f"{section}.{k}")
+        else:
+            raw[section] = _typed(raw[section], spec, src, section)
+
+
+def _path(base: Path, value: str, src, key: str, must_exist: bool = True) -> Path:
+    p = (base / value).resolve()
+    if must_exist and not p.exists():
+        raise ScenarioError(f"{_where(src, key)}: file {value!r} not found (looked at {p})")
+    return p
+
+
+def _from_sumocfg(cfg: Path, src) -> dict:
+    """net, routes, additional, begin, end and step length of a standard .sumocfg."""
+    try:
+        root = ET.parse(cfg).getroot()
+    except ET.ParseError as exc:
+        raise ScenarioError(f"{cfg}: not a readable SUMO configuration ({exc})") from exc
+    out = {}
+    names = {"net-file": "net", "route-files": "routes", "additional-files": "additional",
+             "begin": "begin_s", "end": "end_s", "step-length": "step_length_s"}
+    for el in root.iter():
+        key = names.get(el.tag)
+        if key and el.get("value") is not None:
+            out[key] = el.get("value")
+    for key in ("routes", "additional"):
+        if key in out:
+            out[key] = [cfg.parent / v.strip() for v in out[key].split(",") if v.strip()]
+    if "net" in out:
+        out["net"] = cfg.parent / out["net"]
+    else:
+        raise ScenarioError(f"{cfg}: has no <net-file> (referenced from {src})")
+    return out
+
+
+def _vehicle_spec(table: dict, src, key: str) -> VehicleSpec:
+    _check_keys(table, TYPE_KEYS, src, f"{key}.")
+    spec = VehicleSpec(preset=table.get("preset", "paper"),
+                       overrides=tuple(sorted((table.get("overrides") or {}).items())))
+    try:
+        spec.model()
+    except ValueError as exc:
+        raise ScenarioError(f"{_where(src, key)}: {exc}") from exc
+    return spec
+
+
+def _corridors(items, src) -> tuple:
+    out, seen = [], set()
+    for i, c in enumerate(items):
+        key = f"corridors[{i}]"
+        if not isinstance(c, dict):
+            raise ScenarioError(f"{_where(src, key)} must be a table, got {c!r}")
+        _check_keys(c, CORRIDOR_KEYS, src, f"{key}.")
+        name = c.get("name")
+        if not name:
+            raise ScenarioError(f"{_where(src, key)}: needs a 'name'")
+        if name in seen:
+            raise ScenarioError(f"{_where(src, key)}: corridor name {name!r} used twice")
+        seen.add(name)
+        edges = tuple(map(str, c.get("edges", ())))
+        if edges and ("from" in c or "to" in c):
+            raise ScenarioError(f"{_where(src, key)}: give 'edges' or 'from'/'to', not both")
+        if not edges and not ("from" in c and "to" in c):
+            raise ScenarioError(f"{_where(src, key)}: needs 'edges' or both 'from' and 'to'")
+        out.append(Corridor(name, edges, c.get("from"), c.get("to")))
+    return tuple(out)
+
+
+def from_dict(raw: dict, base: Path, src="<scenario>") -> Scenario:
+    raw = copy.deepcopy(raw)
+    _validate(raw, src)
+    sumo = raw.get("sumo", {})
+    cfg = None
+    fromcfg: dict[str, Any] = {}
+    if "config" in sumo:
+        cfg = _path(base, sumo["config"], src, "sumo.config")
+        fromcfg = _from_sumocfg(cfg, src)
+    if "net" in sumo:
+        net = _path(base, sumo["net"], src, "sumo.net")
+    elif "net" in fromcfg:
+        net = fromcfg["net"].resolve()
+    else:
+        raise ScenarioError(f"{src}: needs sumo.net or sumo.config")
+    if "routes" in sumo:
+        routes = tuple(_path(base, r, src, "sumo.routes") for r in sumo["routes"])
+    else:
+        routes = tuple(p.resolve() for p in fromcfg.get("routes", ()))
+    if not routes:
+        raise ScenarioError(f"{src}: no route files (sumo.routes or the config's route-files)")
+    for r in routes:
+        if not r.exists():
+            raise ScenarioError(f"{src}: route file {r} not found")
+    additional = tuple(_path(base, a, src, "sumo.additional") for a in sumo["additional"]) \
+        if "additional" in sumo else tuple(p.resolve() for p in fromcfg.get("additional", ()))
+
+    def num(key, default):
+        return float(sumo.get(key, fromcfg.get(key, default)))
+
+    step, begin, end = num("step_length_s", 1.0), num("begin_s", 0.0), num("end_s", 3600.0)
+    if not step > 0:
+        raise ScenarioError(f"{_where(src, 'sumo.step_length_s')} must be > 0, got {step!r}")
+    if not end > begin:
+        raise ScenarioError(f"{_where(src, 'sumo.end_s')}={end!r} must be after begin_s={begin!r}")
+    iri = raw.get("iri", {})
+    veh = raw.get("vehicle", {})
+    vehicle = _vehicle_spec({k: v for k, v in veh.items() if k != "types"}, src, "vehicle")
+    types = tuple(sorted((str(t), _vehicle_spec(spec, src, f"vehicle.types.{t}"))
+                         for t, spec in (veh.get("types") or {}).items()))
+    pedal = raw.get("pedal", {})
+    mode = pedal.get("mode", "constant")
+    if mode not in PEDAL_MODES:
+        raise ScenarioError(f"{_where(src, 'pedal.mode')} must be one of {PEDAL_MODES}, "
+                            f"got {mode!r}")
+    pmax = pedal.get("max_N", 200.0)
+    force = pedal.get("force_N", 100.0)
+    ptypes = tuple(sorted((str(t), _typed(v, float, src, f"pedal.types.{t}"))
+                          for t, v in (pedal.get("types") or {}).items()))
+    for key, v in [("pedal.force_N", force)] + [(f"pedal.types.{t}", v) for t, v in ptypes]:
+        if not 0 <= v <= pmax:
+            raise ScenarioError(f"{_where(src, key)} must be within 0..{pmax:g} N, got {v!r}")
+    out = raw.get("output", {})
+    try:
+        scenario = Scenario(
+            name=raw.get("name", Path(str(src)).stem), source=Path(src) if src else None,
+            net=net, routes=routes, additional=additional, sumocfg=cfg,
+            step_length_s=step, begin_s=begin, end_s=end, seed=int(sumo.get("seed", 42)),
+            time_to_teleport_s=float(sumo.get("time_to_teleport_s", 300.0)),
+            sumo_args=tuple(map(str, sumo.get("args", ()))),
+            iri_csv=_path(base, iri["csv"], src, "iri.csv") if "csv" in iri else None,
+            iri_default_m_per_km=iri.get("default_m_per_km"),
+            iri_scale=iri.get("scale", 1.0),
+            iri_override=tuple(sorted((str(k), v) for k, v in (iri.get("override") or {}).items())),
+            vehicle=vehicle, vehicle_types=types, pedal_mode=mode, pedal_force_N=force,
+            pedal_types=ptypes,
+            driver_gain_N_per_m_s=pedal.get("driver_gain_N_per_m_s", 40.0), pedal_max_N=pmax,
+            controller=raw.get("controller", {}).get("enabled", True),
+            corridors=_corridors(raw.get("corridors", []), src),
+            output_dir=_path(base, out["dir"], src, "output.dir", must_exist=False)
+            if "dir" in out else None,
+            vehroute_exit_times=out.get("vehroute_exit_times", False))
+    except ValueError as exc:
+        raise ScenarioError(f"{src}: {exc}") from exc
+    return scenario
+
+
+def parse_set(assignments) -> list[tuple[str, Any]]:
+    """``key=value`` strings (values read as TOML, else taken as text)."""
+    out = []
+    for a in assignments or ():
+        if "=" not in a:
+            raise ScenarioError(f"--set {a!r}: expected key=value")
+        key, text = a.split("=", 1)
+        try:
+            value = tomllib.loads(f"v = {text}")["v"]
+        except tomllib.TOMLDecodeError:
+            value = text
+        out.append((key.strip(), value))
+    return out
+
+
+def _apply_set(raw: dict, key: str, value, src) -> None:
+    parts = key.split(".")
+    node = raw
+    for p in parts[:-1]:
+        node = node.setdefault(p, {})
+        if not isinstance(node, dict):
+            raise ScenarioError(f"--set {key}: {p!r} is not a table in {src}")
+    node[parts[-1]] = value
+
+
+def load(path, overrides=()) -> Scenario:
+    """Read a scenario file; ``overrides`` are (dotted key, value) pairs applied first."""
+    path = Path(path)
+    if not path.is_file():
+        raise ScenarioError(f"{path}: scenario file not found")
+    try:
+        raw = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"{path}: not valid TOML ({exc})") from exc
+    for key, value in overrides:
+        _apply_set(raw, key, value, path)
+    return from_dict(raw, path.parent.resolve(), src=path)
+
+
+def with_changes(s: Scenario, **changes) -> Scenario:
+    names = {f.name for f in fields(Scenario)}
+    bad = sorted(set(changes) - names)
+    if bad:
+        raise ScenarioError(f"unknown scenario field(s): {bad}")
+    return replace(s, **changes)
