@@ -52,6 +52,13 @@ def corridor_sources() -> tuple[str, str]:
         if signal:
             nodes += [f'    <node id="n{i}" x="{x}" y="300" type="priority"/>',
                       f'    <node id="s{i}" x="{x}" y="-300" type="priority"/>']
+    # approaches beyond both ends, so the corridor's first and last edges are inner edges
+    nodes += ['    <node id="w" x="-300" y="0" type="priority"/>',
+              f'    <node id="e" x="{ARTERIAL_X[-1] + 300}" y="0" type="priority"/>']
+    for eid, a, b in (("Ein", "w", "a0"), ("Wout", "a0", "w"), ("Eout", f"a{n - 1}", "e"),
+                      ("Win", "e", f"a{n - 1}")):
+        edges.append(f'    <edge id="{eid}" from="{a}" to="{b}" numLanes="2" speed="13.89" '
+                     f'name="Main Street"><param key="iri" value="2.5"/></edge>')
     for i in range(n - 1):
         edges.append(f'    <edge id="E{i}" from="a{i}" to="a{i + 1}" numLanes="2" speed="13.89" '
                      f'name="Main Street"><param key="iri" value="{EAST_IRI[i]}"/></edge>')

@@ -3,5 +3,6 @@
 from .params import (EngineParams, GovernorParams, ModelParams, TransmissionParams,  # noqa: F401
                      VehicleParams)
 from .presets import get as preset  # noqa: F401
+from .runner import run  # noqa: F401
 
 __version__ = "0.1.0"

@@ -37,6 +37,95 @@ def _cmd_paper(args) -> int:
     return 0
 
 
+def _print_table(df, floatfmt="{:.2f}") -> None:
+    import pandas as pd
+    with pd.option_context("display.width", 160, "display.max_columns", 30,
+                           "display.float_format", floatfmt.format):
+        print(df.to_string(index=False))
+
+
+def _cmd_run(args) -> int:
+    from . import runner
+    from .scenario import parse_set
+
+    s = runner.resolve(args.scenario, parse_set(args.set), plain=args.plain)
+    out = Path(args.out) if args.out else runner.default_out_dir(s)
+    from . import simulation
+    r = simulation.run(s, out, progress=not args.no_progress)
+    st = r.stats
+    print(f"{s.name}: {'driveline model' if s.controller else 'plain SUMO'}, "
+          f"preset {s.vehicle.preset!r}, pedal {s.pedal_mode}, step {s.step_length_s:g} s, "
+          f"seed {s.seed}")
+    print(f"  vehicles departed {st['departed']}, arrived {st['arrived']}, "
+          f"max running {st['max_running']}, collisions {st['collisions']}, "
+          f"teleports {st['teleports']}; {st['steps']} steps in {st['wall_s']:.1f} s wall")
+    if len(r.corridor_summary):
+        print("\nCorridor travel times [s]")
+        _print_table(r.corridor_summary)
+    if s.compare_paper:
+        from . import paper_compare, paper_tables
+        try:
+            tables = paper_tables.load(args.paper_dir)
+        except FileNotFoundError as exc:
+            log.warning("no paper tables to compare with: %s", exc)
+            tables = None
+        print("\n1000 m times: SUMO with the controller vs the pure model (same preset and step)"
+              " vs the paper's Table 2 (text where it differs)")
+        _print_table(paper_compare.compare(r, tables))
+    print(f"\nwritten: {', '.join(str(p) for p in r.files.values())}")
+    return 0
+
+
+def _cmd_iri_show(args) -> int:
+    from . import network
+    t = network.edge_table(args.net)
+    cols = ["edge_id", "name", "length_m", "lanes", "speed_m_s", "iri_m_per_km"]
+    if args.csv:
+        t[["edge_id", "iri_m_per_km"]].to_csv(sys.stdout, index=False)
+    else:
+        _print_table(t[cols])
+        have = t["iri_m_per_km"].notna()
+        print(f"\n{have.sum()} of {len(t)} edges carry IRI"
+              + (f"; mean {t.loc[have, 'iri_m_per_km'].mean():.2f}, range "
+                 f"{t.loc[have, 'iri_m_per_km'].min():.2f}..{t.loc[have, 'iri_m_per_km'].max():.2f}"
+                 f" m/km" if have.any() else ""))
+    return 0
+
+
+def _cmd_iri_apply(args) -> int:
+    from . import network
+    table = network.read_iri_csv(args.csv)
+    out = network.apply_iri(args.net, table, args.output)
+    print(f"{len(table)} edges given IRI from {args.csv}; written {out}")
+    return 0
+
+
+def _cmd_iri_from_points(args) -> int:
+    import pandas as pd
+
+    from . import network
+    data = pd.read_csv(args.points)
+    if {"lat", "lon"} <= set(data.columns) or {"x", "y"} <= set(data.columns):
+        rep = network.iri_from_points(args.net, data, max_distance_m=args.max_distance)
+        how = f"nearest edge within {args.max_distance:g} m"
+    else:
+        rep = network.iri_from_ways(args.net, data)
+        how = "OSM way id (origId)"
+    print(f"{args.points} → {args.net} by {how}: {rep.summary()}")
+    if rep.edges_without_data:
+        shown = rep.edges_without_data[:30]
+        print(f"  road edges with no data: {', '.join(shown)}"
+              + (f" (and {len(rep.edges_without_data) - 30} more)"
+                 if len(rep.edges_without_data) > 30 else ""))
+    if rep.per_edge.empty:
+        raise UserError("no point matched any edge: nothing to write")
+    if args.csv_out:
+        rep.per_edge.to_csv(args.csv_out, index=False)
+    out = network.apply_iri(args.net, rep.per_edge[["edge_id", "iri_m_per_km"]], args.output)
+    print(f"written {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="sumo-mobility", description=__doc__.splitlines()[0])
     ap.add_argument("-v", "--verbose", action="store_true", help="debug logging")
@@ -50,6 +139,37 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plots", metavar="DIR", help="write step_responses.png, model_vs_paper.png")
     p.add_argument("--write-presets", metavar="FILE", help="write the fitted presets as JSON")
     p.set_defaults(func=_cmd_paper)
+
+    p = sub.add_parser("run", help="run a scenario with the driveline model in control of SUMO")
+    p.add_argument("scenario", help="scenario file (TOML)")
+    p.add_argument("--out", help="output folder (default: the scenario's, else out/NAME)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="change a scenario setting, e.g. --set vehicle.preset=distance")
+    p.add_argument("--plain", action="store_true", help="plain SUMO: the controller off")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--paper-dir", help="paper tables for compare_paper (default ../shared/paper)")
+    p.set_defaults(func=_cmd_run)
+
+    iri = sub.add_parser("iri", help="IRI on networks: show, apply, from-points")
+    isub = iri.add_subparsers(dest="iri_command", required=True)
+    p = isub.add_parser("show", help="the edges of a network with their IRI")
+    p.add_argument("net")
+    p.add_argument("--csv", action="store_true", help="edge_id,iri_m_per_km as CSV")
+    p.set_defaults(func=_cmd_iri_show)
+    p = isub.add_parser("apply", help="write IRI from a CSV (edge_id,iri_m_per_km) into a network")
+    p.add_argument("net")
+    p.add_argument("csv")
+    p.add_argument("-o", "--output", required=True)
+    p.set_defaults(func=_cmd_iri_apply)
+    p = isub.add_parser("from-points", help="IRI from survey points (lat/lon or x/y) or per "
+                        "OSM way (osm_way_id) onto a network")
+    p.add_argument("net")
+    p.add_argument("points")
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--max-distance", type=float, default=15.0,
+                   help="largest point-to-edge distance that matches [m] (default 15)")
+    p.add_argument("--csv-out", help="also write the per-edge result as CSV")
+    p.set_defaults(func=_cmd_iri_from_points)
     return ap
 
 
@@ -59,7 +179,7 @@ def main(argv=None) -> int:
                         format="%(levelname)s %(name)s: %(message)s", stream=sys.stderr)
     try:
         return args.func(args)
-    except (UserError, ValueError, FileNotFoundError) as exc:
+    except (UserError, ValueError, FileNotFoundError, RuntimeError) as exc:
         print(f"sumo-mobility {args.command}: error: {exc}", file=sys.stderr)
         return 2
 

@@ -13,7 +13,8 @@ import numpy as np
 import pandas as pd
 
 TRAVEL_TIME_COLUMNS = ["vehicle_id", "vehicle_type", "corridor", "entry_s", "exit_s",
-                       "travel_time_s", "length_m", "mean_speed_m_s", "iri_mean_m_per_km"]
+                       "travel_time_s", "length_m", "mean_speed_m_s", "iri_mean_m_per_km",
+                       "pedal_force_N"]
 
 
 @dataclass(frozen=True)
@@ -50,12 +51,14 @@ class TraversalLog:
 
     def __init__(self, corridors: list[CompiledCorridor]):
         self.corridors = corridors
-        self.open: dict[tuple, tuple] = {}  # (vehicle, corridor index) -> (entry_s, entry_odo)
+        # (vehicle, corridor index) -> (entry_s, entry_odo, pedal held at entry [N])
+        self.open: dict[tuple, tuple] = {}
         self.rows: list[tuple] = []
         self.types: dict[str, str] = {}
 
-    def enter(self, vid: str, ci: int, t: float, odo: float, vtype: str) -> None:
-        self.open[(vid, ci)] = (t, odo)
+    def enter(self, vid: str, ci: int, t: float, odo: float, vtype: str,
+              pedal_N: float = float("nan")) -> None:
+        self.open[(vid, ci)] = (t, odo, pedal_N)
         self.types[vid] = vtype
 
     def exit(self, vid: str, ci: int, t: float, odo: float) -> None:
@@ -66,7 +69,7 @@ class TraversalLog:
         tt = t - start[0]
         self.rows.append((vid, self.types.get(vid, ""), c.name, start[0], t, tt,
                           odo - start[1], (odo - start[1]) / tt if tt > 0 else np.nan,
-                          c.iri_mean_m_per_km))
+                          c.iri_mean_m_per_km, start[2]))
 
     def abandon(self, vid: str) -> None:
         """A vehicle that left (arrived, teleported) with a corridor half done does not count."""

@@ -79,6 +79,7 @@ class Scenario:
     corridors: tuple = ()
     output_dir: Path | None = None
     vehroute_exit_times: bool = False
+    compare_paper: bool = False
 
     def model_for_type(self, vtype: str) -> ModelParams:
         return dict(self.vehicle_types).get(vtype, self.vehicle).model()
@@ -95,7 +96,7 @@ SCHEMA = {
               "max_N": float},
     "controller": {"enabled": bool},
     "corridors": list,
-    "output": {"dir": str, "vehroute_exit_times": bool},
+    "output": {"dir": str, "vehroute_exit_times": bool, "compare_paper": bool},
 }
 CORRIDOR_KEYS = {"name": str, "edges": list, "from": str, "to": str}
 TYPE_KEYS = {"preset": str, "overrides": dict}
@@ -109,8 +110,8 @@ def _check_keys(table: dict, allowed: dict, src, prefix: str) -> None:
     for key in table:
         if key not in allowed:
             hint = difflib.get_close_matches(key, list(allowed), n=1)
-            also = f" (did you mean {prefix}{hint[0]!r}?)" if hint else ""
-            raise ScenarioError(f"{src}: unknown key {prefix}{key!r}{also}; "
+            also = f" (did you mean {prefix + hint[0]!r}?)" if hint else ""
+            raise ScenarioError(f"{src}: unknown key {prefix + key!r}{also}; "
                                 f"known: {sorted(allowed)}")
 
 
@@ -279,7 +280,8 @@ def from_dict(raw: dict, base: Path, src="<scenario>") -> Scenario:
             corridors=_corridors(raw.get("corridors", []), src),
             output_dir=_path(base, out["dir"], src, "output.dir", must_exist=False)
             if "dir" in out else None,
-            vehroute_exit_times=out.get("vehroute_exit_times", False))
+            vehroute_exit_times=out.get("vehroute_exit_times", False),
+            compare_paper=out.get("compare_paper", False))
     except ValueError as exc:
         raise ScenarioError(f"{src}: {exc}") from exc
     return scenario

@@ -39,15 +39,14 @@ from .stepper import DiscreteBank, step
 
 log = logging.getLogger(__name__)
 
-#: speedMode bits: 0 safe speed, 3 right of way, 4 brake for red lights; the model
-#: owns acceleration and deceleration (bits 1, 2 off); speed limits are kept (bit 6 off).
-SPEED_MODE = 0b0011001
+#: speedMode bits: 0 safe speed, 2 maximum deceleration, 3 right of way, 4 brake for red
+#: lights; speed limits are kept (bit 6 off).  SUMO's safe speed also bounds each step's
+#: gain by the vType's ``accel``: the model drives within the vehicle type's capability,
+#: which keeps SUMO's gap acceptance at junctions true to what the vehicle can do.
+SPEED_MODE = 0b0011101
 #: A command closer than this to the last one sent is not sent again [m/s].
 COMMAND_TOLERANCE_M_S = 1e-4
 HELD_TOLERANCE_M_S = 1e-6
-#: SUMO's safe-speed check (bit 0) still caps each step's gain at the vType's ``accel``;
-#: where the driveline model is the engine, that cap is lifted on the types it controls.
-UNBOUNDED_ACCEL_M_S2 = 1000.0
 
 
 class SimulationError(RuntimeError):
@@ -122,7 +121,8 @@ def _sumo_command(s: Scenario, net_path: Path, out_dir: Path | None) -> list[str
         for opt in ("tripinfo-output", "summary-output", "log", "vehroute-output",
                     "statistic-output", "error-log"):
             if out_dir is not None:
-                cmd += [f"--{opt}", str(out_dir / f"sumo_{opt.replace('-', '_')}.xml")] \
+                ext = ".txt" if opt in ("log", "error-log") else ".xml"
+                cmd += [f"--{opt}", str(out_dir / f"sumo_{opt.replace('-', '_')}{ext}")] \
                     if opt in _config_outputs(s.sumocfg) else []
     cmd += ["-n", str(net_path), "-r", ",".join(map(str, s.routes))]
     if s.additional:
@@ -131,7 +131,7 @@ def _sumo_command(s: Scenario, net_path: Path, out_dir: Path | None) -> list[str
             "--step-length", repr(s.step_length_s), "--seed", str(s.seed),
             "--time-to-teleport", repr(s.time_to_teleport_s),
             "--no-step-log", "true", "--duration-log.disable", "true",
-            "--collision.check-junctions", "true"]
+            ]
     if s.vehroute_exit_times and out_dir is not None:
         cmd += ["--vehroute-output", str(out_dir / "vehroutes.xml"),
                 "--vehroute-output.exit-times", "true"]
@@ -183,7 +183,6 @@ class _Controller:
                                           f"outside 0..{s.pedal_max_N:g} N")
             info = (model, pedal, lib.vehicletype.getMaxSpeed(vtype))
             if s.controller:
-                lib.vehicletype.setAccel(vtype, UNBOUNDED_ACCEL_M_S2)
                 if s.pedal_mode == "constant" and not np.isclose(self.bank.pedal_levels,
                                                                  pedal).any():
                     # a type's own pedal force (vType param) joins the exact discretisations
@@ -229,7 +228,8 @@ class _Controller:
                 if k0 is not None:
                     mine.append((ci, k0, k0 + len(c.edges) - 1))
                     if ri == k0 and pos <= 1e-6:  # departs at the corridor's very start
-                        self.trav.enter(vid, ci, t_state, -pos, vtype)
+                        self.trav.enter(vid, ci, t_state, -pos, vtype,
+                                        np.nan if self.s.pedal_mode == "driver" else pedal)
             self.route_corridors[vid] = mine
             if self.s.controller:
                 V.setSpeedMode(vid, SPEED_MODE)
@@ -275,7 +275,7 @@ class _Controller:
             if r0 < k0 <= r1:  # entered the corridor's first edge (maybe skipped past it)
                 back = net.length[route[k0:r1]].sum()
                 self.trav.enter(vid, ci, self._time_at(entry - back, t0, odo0, odo), entry - back,
-                                self.types[vid])
+                                self.types[vid], f.pedal[i])
             if r0 < k1 < r1:  # and its last edge too was passed within the step
                 end = entry - net.length[route[k1 + 1:r1]].sum()
                 self.trav.exit(vid, ci, self._time_at(end, t0, odo0, odo), end)
@@ -313,7 +313,9 @@ class _Controller:
         held = np.abs(speeds - f.v_sent) > HELD_TOLERANCE_M_S  # NaN (no command yet) is False
         if held.any():
             z[held, SPEED] = speeds[held]
-            z[held, ACCEL] = (speeds[held] - f.v_prev[held]) / dt
+            # the model has no brake: SUMO's braking is the driver's, not a drivetrain state
+            # that should persist once released, so only a non-negative acceleration is kept
+            z[held, ACCEL] = np.maximum((speeds[held] - f.v_prev[held]) / dt, 0.0)
         z[:, POS] = f.odo
         iri = self.net.iri[f.edge]
         if s.pedal_mode == "driver":
@@ -438,7 +440,7 @@ def _progress(s: Scenario, enabled: bool):
     if not enabled:
         return None
     from tqdm import tqdm
-    return tqdm(total=s.end_s - s.begin_s, unit="sim s", desc=s.name, leave=False,
+    return tqdm(total=s.end_s - s.begin_s, unit="sim s", desc=s.name, leave=False, disable=None,
                 bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.0f}/{total:.0f} sim s "
                            "[{elapsed}<{remaining}]")
 

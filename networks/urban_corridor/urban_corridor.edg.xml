@@ -1,4 +1,8 @@
 <edges>
+    <edge id="Ein" from="w" to="a0" numLanes="2" speed="13.89" name="Main Street"><param key="iri" value="2.5"/></edge>
+    <edge id="Wout" from="a0" to="w" numLanes="2" speed="13.89" name="Main Street"><param key="iri" value="2.5"/></edge>
+    <edge id="Eout" from="a6" to="e" numLanes="2" speed="13.89" name="Main Street"><param key="iri" value="2.5"/></edge>
+    <edge id="Win" from="e" to="a6" numLanes="2" speed="13.89" name="Main Street"><param key="iri" value="2.5"/></edge>
     <edge id="E0" from="a0" to="a1" numLanes="2" speed="13.89" name="Main Street"><param key="iri" value="1.6"/></edge>
     <edge id="W0" from="a1" to="a0" numLanes="2" speed="13.89" name="Main Street"><param key="iri" value="1.5"/></edge>
     <edge id="E1" from="a1" to="a2" numLanes="2" speed="13.89" name="Main Street"><param key="iri" value="2.4"/></edge>

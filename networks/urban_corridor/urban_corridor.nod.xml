@@ -16,4 +16,6 @@
     <node id="n5" x="2000" y="300" type="priority"/>
     <node id="s5" x="2000" y="-300" type="priority"/>
     <node id="a6" x="2400" y="0" type="priority"/>
+    <node id="w" x="-300" y="0" type="priority"/>
+    <node id="e" x="2700" y="0" type="priority"/>
 </nodes>
