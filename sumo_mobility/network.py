@@ -208,6 +208,7 @@ class MatchReport:
     points_total: int
     points_matched: int
     edges_without_data: list
+    point_edge: tuple = ()  # the edge each point matched, None where none was near enough
 
     def summary(self) -> str:
         return (f"{self.points_matched} of {self.points_total} points matched to "
@@ -312,7 +313,8 @@ def iri_from_points(net_path, points: pd.DataFrame,
     out = pd.DataFrame({"edge_id": g.index, "iri_m_per_km": (g["wi"] / g["w"]).to_numpy(),
                         "n_points": g["n"].to_numpy(), "weight_m": g["w"].to_numpy()})
     without = sorted(set(road) - set(out["edge_id"]))
-    return MatchReport(out.reset_index(drop=True), len(points), int(ok.sum()), without)
+    assigned = tuple(road[owner[j]] if m else None for j, m in zip(seg, ok))
+    return MatchReport(out.reset_index(drop=True), len(points), int(ok.sum()), without, assigned)
 
 
 def iri_from_ways(net_path, ways: pd.DataFrame, value_column: str | None = None) -> MatchReport:

@@ -134,7 +134,8 @@ def _sumo_command(s: Scenario, net_path: Path, out_dir: Path | None) -> list[str
             ]
     if s.vehroute_exit_times and out_dir is not None:
         cmd += ["--vehroute-output", str(out_dir / "vehroutes.xml"),
-                "--vehroute-output.exit-times", "true"]
+                "--vehroute-output.exit-times", "true",
+                "--vehroute-output.write-unfinished", "true"]
     return cmd + list(s.sumo_args)
 
 
