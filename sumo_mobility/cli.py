@@ -48,7 +48,14 @@ def _cmd_run(args) -> int:
     from . import runner
     from .scenario import parse_set
 
-    s = runner.resolve(args.scenario, parse_set(args.set), plain=args.plain)
+    sets = list(args.set)
+    if args.rerun:
+        sets.append(f"rerun.mode={args.rerun}")
+    if args.rerun_address:
+        sets.append(f'rerun.address="{args.rerun_address}"')
+    if args.rerun_every:
+        sets.append(f"rerun.every_n_steps={args.rerun_every}")
+    s = runner.resolve(args.scenario, parse_set(sets), plain=args.plain)
     out = Path(args.out) if args.out else runner.default_out_dir(s)
     from . import simulation
     r = simulation.run(s, out, progress=not args.no_progress)
@@ -148,6 +155,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plain", action="store_true", help="plain SUMO: the controller off")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--paper-dir", help="paper tables for compare_paper (default ../shared/paper)")
+    p.add_argument("--rerun", choices=("off", "save", "spawn", "connect"),
+                   help="Rerun logs: save a .rrd in the output folder (default), spawn a "
+                        "viewer, connect to one, or off")
+    p.add_argument("--rerun-address", help="viewer address for --rerun connect, e.g. "
+                   "rerun+http://127.0.0.1:9876/proxy")
+    p.add_argument("--rerun-every", type=int, metavar="N", help="log vehicles every N steps")
     p.set_defaults(func=_cmd_run)
 
     iri = sub.add_parser("iri", help="IRI on networks: show, apply, from-points")

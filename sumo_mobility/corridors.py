@@ -55,6 +55,7 @@ class TraversalLog:
         self.open: dict[tuple, tuple] = {}
         self.rows: list[tuple] = []
         self.types: dict[str, str] = {}
+        self.on_exit = None  # called with (corridor, exit_s, travel_time_s)
 
     def enter(self, vid: str, ci: int, t: float, odo: float, vtype: str,
               pedal_N: float = float("nan")) -> None:
@@ -70,6 +71,8 @@ class TraversalLog:
         self.rows.append((vid, self.types.get(vid, ""), c.name, start[0], t, tt,
                           odo - start[1], (odo - start[1]) / tt if tt > 0 else np.nan,
                           c.iri_mean_m_per_km, start[2]))
+        if self.on_exit is not None:
+            self.on_exit(c.name, t, tt)
 
     def abandon(self, vid: str) -> None:
         """A vehicle that left (arrived, teleported) with a corridor half done does not count."""

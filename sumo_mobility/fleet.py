@@ -6,6 +6,8 @@ arrays hold exactly the running vehicles and never grow over a long run.
 
 from __future__ import annotations
 
+from itertools import compress
+
 import numpy as np
 
 from .mobility import N_STATES
@@ -25,6 +27,7 @@ COLUMNS = {
     "polling": (np.bool_, ()),  # past the edge's end, waiting to see the next edge
     "v_max": (np.float64, ()),  # the vehicle type's maximum speed [m/s]
     "speed_factor": (np.float64, ()),
+    "sampled": (np.bool_, ()),  # logs a time series (Rerun)
 }
 
 
@@ -59,7 +62,12 @@ class Fleet:
             arr = np.asarray(v, dtype).reshape((len(ids),) + shape)
             self.cols[k] = np.concatenate([self.cols[k], arr])
 
+    def rows_of(self, ids) -> np.ndarray:
+        """Row of each id (ids not in the fleet are skipped)."""
+        where = dict(zip(self.ids, range(len(self.ids))))
+        return np.fromiter((where[v] for v in ids if v in where), np.int64)
+
     def keep(self, mask: np.ndarray) -> None:
-        self.ids = [v for v, k in zip(self.ids, mask) if k]
+        self.ids = list(compress(self.ids, mask))
         for k in self.cols:
             self.cols[k] = self.cols[k][mask]

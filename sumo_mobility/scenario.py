@@ -21,6 +21,7 @@ except ModuleNotFoundError:  # Python 3.10
 
 from . import presets
 from .params import ModelParams
+from .rerun_log import RerunOptions
 
 PEDAL_MODES = ("constant", "driver")
 
@@ -80,6 +81,7 @@ class Scenario:
     output_dir: Path | None = None
     vehroute_exit_times: bool = False
     compare_paper: bool = False
+    rerun: RerunOptions = field(default_factory=RerunOptions)
 
     def model_for_type(self, vtype: str) -> ModelParams:
         return dict(self.vehicle_types).get(vtype, self.vehicle).model()
@@ -97,6 +99,7 @@ SCHEMA = {
     "controller": {"enabled": bool},
     "corridors": list,
     "output": {"dir": str, "vehroute_exit_times": bool, "compare_paper": bool},
+    "rerun": {"mode": str, "address": str, "every_n_steps": int, "series_vehicles": int},
 }
 CORRIDOR_KEYS = {"name": str, "edges": list, "from": str, "to": str}
 TYPE_KEYS = {"preset": str, "overrides": dict}
@@ -281,7 +284,8 @@ def from_dict(raw: dict, base: Path, src="<scenario>") -> Scenario:
             output_dir=_path(base, out["dir"], src, "output.dir", must_exist=False)
             if "dir" in out else None,
             vehroute_exit_times=out.get("vehroute_exit_times", False),
-            compare_paper=out.get("compare_paper", False))
+            compare_paper=out.get("compare_paper", False),
+            rerun=RerunOptions(**raw.get("rerun", {})))
     except ValueError as exc:
         raise ScenarioError(f"{src}: {exc}") from exc
     return scenario

@@ -33,7 +33,7 @@ from . import corridors as corr
 from . import network
 from .driver import chain_steady_state, driver_pedal, feedforward_gain
 from .fleet import Fleet
-from .mobility import ACCEL, N_STATES, POS, SPEED
+from .mobility import ACCEL, ENGINE, N_STATES, POS, SPEED
 from .scenario import Scenario
 from .stepper import DiscreteBank, step
 
@@ -79,6 +79,7 @@ class _Net:
     iri: np.ndarray
     iri_level: np.ndarray  # per edge, its index in the bank's IRI levels
     lane_length: dict  # lane id -> length
+    sumonet: object = None  # the sumolib network (geometry for logging)
 
 
 def _prepare_net(s: Scenario, net_path: Path) -> tuple[_Net, pd.Series]:
@@ -90,7 +91,7 @@ def _prepare_net(s: Scenario, net_path: Path) -> tuple[_Net, pd.Series]:
     return _Net(edges, {e: i for i, e in enumerate(edges["edge_id"])},
                 edges["length_m"].to_numpy(float), edges["speed_m_s"].to_numpy(float),
                 iri.loc[edges["edge_id"]].to_numpy(float), np.zeros(len(edges), int),
-                lanes), iri
+                lanes, net), iri
 
 
 def _corridors(s: Scenario, net_path: Path, edges: pd.DataFrame, iri: pd.Series):
@@ -167,7 +168,11 @@ class _Controller:
         if self.bank is not None:
             net.iri_level[:] = self.bank.iri_index(net.iri)
         self.ff = np.array([feedforward_gain(p) for p in self.models])
+        # Ft = (Rw/β)·τr/τn · engine speed: the chain's output row, per model
+        self.ft_gain = np.array([p.wheel_gain * p.transmission.tau_r_ratio
+                                 / p.transmission.tau_n_rpm_s_per_rad for p in self.models])
         self.ballistic = False
+        self.logger = None
 
     # -- departures and arrivals -------------------------------------------------------
     def _type(self, vtype: str) -> tuple:
@@ -199,7 +204,7 @@ class _Controller:
         z = np.zeros((n, N_STATES))
         cols = {k: np.zeros(n) for k in ("model", "pedal", "pedal_const", "v_prev", "entry_odo",
                                          "end_odo", "v_max", "speed_factor", "route_index",
-                                         "edge")}
+                                         "edge", "sampled")}
         for i, vid in enumerate(ids):
             vtype = V.getTypeID(vid)
             model, pedal, vmax = self._type(vtype)
@@ -232,6 +237,8 @@ class _Controller:
                         self.trav.enter(vid, ci, t_state, -pos, vtype,
                                         np.nan if self.s.pedal_mode == "driver" else pedal)
             self.route_corridors[vid] = mine
+            if self.logger is not None:
+                cols["sampled"][i] = self.logger.wants_series(vid)
             if self.s.controller:
                 V.setSpeedMode(vid, SPEED_MODE)
         self.fleet.append(list(ids), z=z, v_sent=np.full(n, np.nan), odo=np.zeros(n),
@@ -240,8 +247,10 @@ class _Controller:
     def arrive(self, ids, t0: float) -> None:
         gone = set(ids)
         f = self.fleet
-        mask = np.fromiter((v not in gone for v in f.ids), bool, len(f))
-        for i in np.flatnonzero(~mask):
+        rows = f.rows_of(gone)
+        mask = np.ones(len(f), bool)
+        mask[rows] = False
+        for i in rows:
             vid = f.ids[i]
             last = len(self.routes[vid]) - 1
             for ci, k0, k1 in self.route_corridors.get(vid, ()):
@@ -252,6 +261,9 @@ class _Controller:
                     frac = (f.end_odo[i] - f.odo[i]) / (v * self.dt) if v > 0 else 1.0
                     self.trav.exit(vid, ci, t0 + min(max(frac, 0.0), 1.0) * self.dt,
                                    f.end_odo[i])
+        if self.logger is not None:
+            for i in rows[f.sampled[rows]]:
+                self.logger.flush_series(f.ids[i])
         for vid in gone:
             self.routes.pop(vid, None)
             self.route_corridors.pop(vid, None)
@@ -346,41 +358,70 @@ def _translate(exc: Exception, what: str) -> SimulationError:
     return SimulationError(f"SUMO {what}: {exc}")
 
 
-def run(s: Scenario, out_dir=None, *, progress: bool = False, write: bool = True) -> RunResult:
-    """Run one scenario and return its travel times, summary and statistics."""
-    lib = _libsumo()
-    out_dir = Path(out_dir) if out_dir is not None else None
-    if out_dir is not None:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    net_path = s.net
-    if s.iri_csv is not None and out_dir is not None and write:
-        # the run's own network carries the IRI it ran with (through `iri apply`)
-        net_path = network.apply_iri(s.net, network.read_iri_csv(s.iri_csv),
-                                     out_dir / "network_with_iri.net.xml")
-    net, iri = _prepare_net(s, net_path)
-    comp = _corridors(s, net_path, net.edges, iri)
-    trav = corr.TraversalLog(comp)
-    ctl = _Controller(s, lib, net, comp, trav)
-    cmd = _sumo_command(s, net_path, out_dir)
-    if lib.isLoaded() if hasattr(lib, "isLoaded") else False:
-        lib.close()
-    try:
-        lib.start(cmd)
-    except Exception as exc:
-        raise _translate(exc, f"could not start {s.name!r} ({' '.join(cmd)})") from exc
-    stats = {"scenario": s.name, "seed": s.seed, "step_length_s": s.step_length_s,
-             "controller": s.controller, "departed": 0, "arrived": 0, "collisions": 0,
-             "teleports": 0, "max_running": 0, "steps": 0, "set_speed_calls": 0}
-    wall0 = time.perf_counter()
-    bar = _progress(s, progress)
-    try:
-        ctl.ballistic = lib.simulation.getOption("step-method.ballistic") == "true"
-        sim, V = lib.simulation, lib.vehicle
-        dt = s.step_length_s
-        while True:
-            t_now = sim.getTime()
-            if t_now >= s.end_s - 1e-9 or (stats["steps"] > 0 and sim.getMinExpectedNumber() == 0):
-                break
+class Session:
+    """One live simulation: start it, step it, close it.  :func:`run` is a loop over this."""
+
+    def __init__(self, s: Scenario, out_dir=None, *, write: bool = True):
+        self.s = s
+        self.lib = _libsumo()
+        self.out_dir = Path(out_dir) if out_dir is not None else None
+        if self.out_dir is not None:
+            self.out_dir.mkdir(parents=True, exist_ok=True)
+        net_path = s.net
+        if s.iri_csv is not None and self.out_dir is not None and write:
+            # the run's own network carries the IRI it ran with (through `iri apply`)
+            net_path = network.apply_iri(s.net, network.read_iri_csv(s.iri_csv),
+                                         self.out_dir / "network_with_iri.net.xml")
+        self.net, iri = _prepare_net(s, net_path)
+        self.corridors = _corridors(s, net_path, self.net.edges, iri)
+        self.trav = corr.TraversalLog(self.corridors)
+        self.ctl = _Controller(s, self.lib, self.net, self.corridors, self.trav)
+        self.cmd = _sumo_command(s, net_path, self.out_dir)
+        self.logger = None
+        # with no output folder nothing is written: a .rrd only where there is a run folder
+        if write and (s.rerun.mode in ("spawn", "connect")
+                      or (s.rerun.mode == "save" and self.out_dir is not None)):
+            from .rerun_log import RerunLogger
+            self.logger = RerunLogger(s.rerun, s, self.out_dir)
+            self.logger.log_settings(s, self.ctl.models)
+            self.logger.log_network(self.net.sumonet, self.net.edges, iri)
+            self.ctl.logger = self.logger
+            self.trav.on_exit = self.logger.log_traversal
+        self.stats = {"scenario": s.name, "seed": s.seed, "step_length_s": s.step_length_s,
+                      "controller": s.controller, "departed": 0, "arrived": 0,
+                      "collisions": 0, "teleports": 0, "max_running": 0, "steps": 0,
+                      "set_speed_calls": 0}
+        self.started = False
+
+    def start(self) -> None:
+        lib = self.lib
+        if getattr(lib, "isLoaded", lambda: False)():
+            lib.close()  # libsumo runs one simulation per process
+        try:
+            lib.start(self.cmd)
+        except Exception as exc:
+            raise _translate(exc, f"could not start {self.s.name!r} ({' '.join(self.cmd)})") \
+                from exc
+        self.started = True
+        self.ctl.ballistic = lib.simulation.getOption("step-method.ballistic") == "true"
+
+    def done(self) -> bool:
+        sim = self.lib.simulation
+        return sim.getTime() >= self.s.end_s - 1e-9 or (
+            self.stats["steps"] > 0 and sim.getMinExpectedNumber() == 0)
+
+    def adopt_running(self) -> int:
+        """Take control of vehicles already running (a controller attached mid-run)."""
+        ids = [v for v in self.lib.vehicle.getIDList() if v not in set(self.ctl.fleet.ids)]
+        if ids:
+            self.ctl.depart(ids, self.lib.simulation.getTime() - self.s.step_length_s)
+        return len(ids)
+
+    def step(self) -> float:
+        """Advance SUMO one step and control it; returns the time of the state now shown."""
+        lib, s, ctl, stats = self.lib, self.s, self.ctl, self.stats
+        sim, V, dt = lib.simulation, lib.vehicle, s.step_length_s
+        try:
             lib.simulationStep()
             stats["steps"] += 1
             t_state = sim.getTime() - dt  # the state SUMO shows is that of the step just done
@@ -393,13 +434,13 @@ def run(s: Scenario, out_dir=None, *, progress: bool = False, write: bool = True
             if tele:
                 stats["teleports"] += len(tele)
                 for vid in tele:
-                    trav.abandon(vid)
+                    self.trav.abandon(vid)
             f = ctl.fleet
             n_old = len(f)
             speeds = np.empty(0)
             if n_old:
                 get = V.getSpeed
-                speeds = np.fromiter((get(v) for v in f.ids), float, n_old)
+                speeds = np.array([get(v) for v in f.ids], float)
                 odo0 = f.odo.copy()
                 f.odo += (0.5 * (speeds + f.v_prev) if ctl.ballistic else speeds) * dt
                 ctl.track_edges(t_state - dt, odo0)
@@ -412,29 +453,68 @@ def run(s: Scenario, out_dir=None, *, progress: bool = False, write: bool = True
                 # new vehicles are commanded in the step they appear, from their depart speed
                 stats["set_speed_calls"] += ctl.control(np.concatenate([speeds, f.v_prev[n_old:]]))
             f.v_prev[:n_old] = speeds
-            stats["max_running"] = max(stats["max_running"], len(ctl.fleet))
+            stats["max_running"] = max(stats["max_running"], len(f))
+            if self.logger is not None and len(f):
+                self._log(t_state)
+            return t_state
+        except SimulationError:
+            raise
+        except Exception as exc:
+            raise _translate(exc, f"failed in {s.name!r} at t={sim.getTime():g} s") from exc
+
+    def _log(self, t_state: float) -> None:
+        """Vehicles (every N steps) and the sampled vehicles' series (every step)."""
+        f, lg, V = self.ctl.fleet, self.logger, self.lib.vehicle
+        speed = f.v_sent if self.s.controller else f.v_prev
+        if lg.want_step():
+            pos = V.getPosition
+            xy = np.array([pos(v) for v in f.ids], float).reshape(len(f), 2)
+            lg.log_vehicles(t_state, f.ids, xy, np.nan_to_num(speed))
+        rows = np.flatnonzero(f.sampled)
+        if rows.size:
+            lg.record_series(t_state, [f.ids[i] for i in rows], speed[rows],
+                             self.ctl.ft_gain[f.model[rows]] * f.z[rows, ENGINE],
+                             f.pedal[rows], self.net.iri[f.edge[rows]])
+
+    def close(self) -> None:
+        if self.started:
+            try:
+                self.lib.close()
+            except Exception:  # already closed by the failure
+                pass
+            self.started = False
+
+    def result(self, write: bool = True) -> "RunResult":
+        self.stats["running_at_end"] = len(self.ctl.fleet)
+        tt = self.trav.travel_times()
+        r = RunResult(self.s, tt, corr.summary(tt, self.corridors), self.stats, self.out_dir)
+        if write and self.out_dir is not None:
+            r.files = _write(r, self.out_dir)
+        if self.logger is not None:
+            self.logger.finish(r.corridor_summary, self.stats)
+            if self.logger.path is not None:
+                r.files["rerun"] = self.logger.path
+            self.logger = None
+        return r
+
+
+def run(s: Scenario, out_dir=None, *, progress: bool = False, write: bool = True) -> RunResult:
+    """Run one scenario and return its travel times, summary and statistics."""
+    session = Session(s, out_dir, write=write)
+    bar = _progress(s, progress)
+    wall0 = time.perf_counter()
+    session.start()
+    try:
+        while not session.done():
+            session.step()
             if bar is not None:
-                bar.update(dt)
-    except SimulationError:
-        raise
-    except Exception as exc:
-        raise _translate(exc, f"failed in {s.name!r} at t={lib.simulation.getTime():g} s") \
-            from exc
+                bar.update(s.step_length_s)
     finally:
         if bar is not None:
             bar.close()
-        try:
-            lib.close()
-        except Exception:  # already closed by the failure
-            pass
-    stats["wall_s"] = time.perf_counter() - wall0
-    stats["running_at_end"] = len(ctl.fleet)
-    tt = trav.travel_times()
-    summ = corr.summary(tt, comp)
-    result = RunResult(s, tt, summ, stats, out_dir)
-    if write and out_dir is not None:
-        result.files = _write(result, out_dir)
-    return result
+        session.close()
+    session.stats["wall_s"] = time.perf_counter() - wall0
+    return session.result(write)
 
 
 def _progress(s: Scenario, enabled: bool):

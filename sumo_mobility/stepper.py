@@ -78,6 +78,11 @@ class DiscreteBank:
         return cls(tuple(models), iri, ped, float(dt_s), phi.reshape(-1, n, n),
                    gamma.reshape(-1, n))
 
+    @property
+    def _unit_grid(self) -> bool:
+        ped = self.pedal_levels
+        return ped.size > 2 and ped[0] == 0.0 and bool(np.all(np.diff(ped) == 1.0))
+
     def iri_index(self, iri) -> np.ndarray:
         """Index of each IRI value in ``iri_levels``; a value not in the bank is an error."""
         iri = np.asarray(iri, float)
@@ -91,6 +96,8 @@ class DiscreteBank:
         """Index of the nearest pedal level to each pedal force [N]."""
         ped = self.pedal_levels
         x = np.asarray(pedal_N, float)
+        if self._unit_grid:  # levels 0, 1, 2, … N: the nearest is the rounded force
+            return np.clip(np.rint(x), 0, ped.size - 1).astype(np.int64)
         hi = np.clip(np.searchsorted(ped, x), 1, max(ped.size - 1, 1)) if ped.size > 1 else \
             np.zeros(x.shape, int)
         if ped.size == 1:

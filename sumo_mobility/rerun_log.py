@@ -1,0 +1,230 @@
+"""Rerun logging of a run: the network by IRI, vehicles moving, series, corridor times.
+
+Everything goes on a ``sim_time`` timeline (seconds of simulated time):
+
+* ``network/edges``: every edge once, as static line strips coloured by IRI on
+  ``IRI_SCALE`` (labels: edge id and IRI), with ``network/legend`` drawing the scale;
+* ``vehicles``: all running vehicles as one batch of points per logged step, coloured
+  by speed, labelled with their ids;
+* ``series/<vehicle>/{speed_m_s,tractive_force_N,pedal_force_N,iri_m_per_km}`` for a
+  sample of vehicles, buffered and sent in bulk with ``send_columns`` when the vehicle
+  leaves (the speed is the one the controller commanded);
+* ``corridors/<name>/travel_time_s``: each completed traversal at its exit time, and
+  ``corridors/summary`` at the end;
+* ``settings``: the scenario and the model preset as a Markdown document.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import numpy as np
+
+MODES = ("off", "save", "spawn", "connect")
+#: IRI colour scale [m/km]: good (green) to poor (red); the paper's 3.0 threshold is yellow.
+IRI_SCALE = ((0.0, (26, 152, 80)), (2.0, (145, 207, 96)), (3.0, (254, 224, 80)),
+             (4.5, (252, 141, 89)), (6.0, (215, 48, 39)), (10.0, (120, 0, 30)))
+SPEED_SCALE_M_S = 20.0  # vehicles: dark blue at rest to bright yellow at this speed and above
+#: SUMO's y axis points north (up), Rerun's 2D views point y down: y is logged negated.
+FLIP_Y = np.array([1.0, -1.0])
+
+
+@dataclass(frozen=True)
+class RerunOptions:
+    """Where logs go and how much.
+
+    mode : ``off``, ``save`` (a .rrd in the run folder; no viewer needed), ``spawn`` (a
+        local viewer) or ``connect`` (a running viewer at ``address``)
+    address : for ``connect``, e.g. ``rerun+http://127.0.0.1:9876/proxy``
+    every_n_steps : log vehicles every N simulation steps
+    series_vehicles : how many vehicles get time series (the first to depart)
+    """
+
+    mode: str = "save"
+    address: str | None = None
+    every_n_steps: int = 1
+    series_vehicles: int = 50
+
+    def __post_init__(self):
+        if self.mode not in MODES:
+            raise ValueError(f"rerun.mode must be one of {MODES}, got {self.mode!r}")
+        if self.mode == "connect" and not self.address:
+            raise ValueError("rerun.mode 'connect' needs rerun.address")
+        if not (isinstance(self.every_n_steps, int) and self.every_n_steps >= 1):
+            raise ValueError(f"rerun.every_n_steps must be an integer >= 1, "
+                             f"got {self.every_n_steps!r}")
+        if not (isinstance(self.series_vehicles, int) and self.series_vehicles >= 0):
+            raise ValueError(f"rerun.series_vehicles must be an integer >= 0, "
+                             f"got {self.series_vehicles!r}")
+
+
+def iri_colors(iri: np.ndarray) -> np.ndarray:
+    """RGB of each IRI on ``IRI_SCALE`` (piecewise linear)."""
+    xs = np.array([x for x, _ in IRI_SCALE])
+    cs = np.array([c for _, c in IRI_SCALE], float)
+    iri = np.asarray(iri, float)
+    return np.stack([np.interp(iri, xs, cs[:, k]) for k in range(3)], axis=-1).astype(np.uint8)
+
+
+def speed_colors(speed: np.ndarray) -> np.ndarray:
+    s = np.clip(np.asarray(speed, float) / SPEED_SCALE_M_S, 0.0, 1.0)[:, None]
+    slow, fast = np.array([30, 40, 140.0]), np.array([255, 230, 40.0])
+    return (slow + s * (fast - slow)).astype(np.uint8)
+
+
+class RerunLogger:
+    """Logs one run to Rerun; the simulation calls it, it never calls SUMO."""
+
+    def __init__(self, options: RerunOptions, scenario, out_dir: Path | None):
+        import rerun as rr
+        self.rr = rr
+        self.opt = options
+        self.rec = rr.RecordingStream("sumo_mobility",
+                                      recording_id=f"{scenario.name}-seed{scenario.seed}")
+        self.path = None
+        if options.mode == "save":
+            if out_dir is None:
+                raise ValueError("rerun.mode 'save' needs an output folder")
+            self.path = Path(out_dir) / f"{scenario.name}.rrd"
+            self.rec.save(str(self.path))
+        elif options.mode == "spawn":
+            self.rec.spawn()
+        elif options.mode == "connect":
+            self.rec.connect_grpc(options.address)
+        self._send_blueprint()
+        self.series: dict[str, dict[str, list]] = {}
+        self.sampled = 0
+        self.steps = 0
+
+    # -- once ----------------------------------------------------------------------------
+    def _send_blueprint(self) -> None:
+        """The default layout: the network and vehicles large, times and summary beside."""
+        import rerun.blueprint as rrb
+        self.rec.send_blueprint(rrb.Blueprint(
+            rrb.Horizontal(
+                rrb.Spatial2DView(name="network by IRI, vehicles by speed", origin="/",
+                                  contents=["/network/**", "/vehicles"]),
+                rrb.Vertical(
+                    rrb.TimeSeriesView(name="corridor travel times [s]", origin="/corridors"),
+                    rrb.TimeSeriesView(name="sampled vehicles", origin="/series"),
+                    rrb.Tabs(rrb.TextDocumentView(origin="/corridors/summary"),
+                             rrb.TextDocumentView(origin="/network/iri_scale"),
+                             rrb.TextDocumentView(origin="/settings"))),
+                column_shares=[3, 2]),
+            rrb.SelectionPanel(state="collapsed"), rrb.BlueprintPanel(state="collapsed"),
+            collapse_panels=False))
+
+    def log_network(self, net, edges, iri) -> None:
+        rr = self.rr
+        ids = edges["edge_id"].tolist()
+        strips = [np.asarray(net.getEdge(e).getShape(), float) * FLIP_Y for e in ids]
+        values = iri.loc[ids].to_numpy(float)
+        self.rec.log("network/edges", rr.LineStrips2D(
+            strips, colors=iri_colors(values), radii=rr.Radius.ui_points(2.0),
+            labels=[f"{e} · IRI {v:.2f}" for e, v in zip(ids, values)]), static=True)
+        self._log_legend(np.vstack(strips))
+
+    def _log_legend(self, xy: np.ndarray) -> None:
+        rr = self.rr
+        (x0, y0), (x1, y1) = xy.min(0), xy.max(0)
+        w = max(x1 - x0, 1.0)
+        levels = np.arange(0.0, 8.5, 0.5)
+        left, top, height = x0, y0 - 0.08 * w, 0.02 * w
+        span = 0.5 * w / (levels.size - 1)
+        segs = [[[left + i * span, top], [left + (i + 1) * span, top]]
+                for i in range(levels.size - 1)]
+        ticks = [0.0, 2.0, 3.0, 4.5, 6.0, 8.0]
+        self.rec.log("network/legend/scale", rr.LineStrips2D(
+            segs, colors=iri_colors(levels[:-1] + 0.25), radii=height / 2), static=True)
+        self.rec.log("network/legend/ticks", rr.Points2D(
+            [[left + t / 8.0 * 0.5 * w, top - height] for t in ticks], radii=0.0,
+            labels=[f"{t:g}" for t in ticks]), static=True)
+        self.rec.log("network/legend/title", rr.Points2D(
+            [[left + 0.55 * w, top]], radii=0.0, labels=["IRI [m/km]: green good, red poor"]),
+            static=True)
+        scale = "\n".join(f"| {x:g} | rgb{c} |" for x, c in IRI_SCALE)
+        self.rec.log("network/iri_scale", rr.TextDocument(
+            "### IRI colour scale [m/km]\n\nPiecewise linear between these stops; "
+            "3.0 m/km is the paper's recommended maximum.\n\n| IRI | colour |\n|---|---|\n"
+            + scale, media_type=rr.MediaType.MARKDOWN), static=True)
+
+    def log_settings(self, scenario, models) -> None:
+        rr = self.rr
+        s = {f.name: getattr(scenario, f.name) for f in fields(scenario)}
+        text = ["# Scenario `" + scenario.name + "`", "", "```json",
+                json.dumps(s, indent=2, default=str), "```", "", "## Vehicle models", ""]
+        for p in models:
+            text += [f"### reading `{p.reading}`", "```json",
+                     json.dumps(p.flat(), indent=2), "```"]
+        self.rec.log("settings", rr.TextDocument("\n".join(text),
+                                                 media_type=rr.MediaType.MARKDOWN), static=True)
+
+    # -- each step -----------------------------------------------------------------------
+    def want_step(self) -> bool:
+        self.steps += 1
+        return (self.steps - 1) % self.opt.every_n_steps == 0
+
+    def log_vehicles(self, t: float, ids, xy: np.ndarray, speed: np.ndarray) -> None:
+        rr = self.rr
+        self.rec.set_time("sim_time", duration=t)
+        self.rec.log("vehicles", rr.Points2D(xy * FLIP_Y, colors=speed_colors(speed), labels=ids,
+                                             radii=rr.Radius.ui_points(3.0)))
+
+    def wants_series(self, vid: str) -> bool:
+        if self.sampled < self.opt.series_vehicles:
+            self.sampled += 1
+            self.series[vid] = {"t": [], "speed_m_s": [], "tractive_force_N": [],
+                                "pedal_force_N": [], "iri_m_per_km": []}
+            return True
+        return False
+
+    def record_series(self, t: float, vids, speed, ft, pedal, iri) -> None:
+        for k, vid in enumerate(vids):
+            b = self.series[vid]
+            b["t"].append(t)
+            b["speed_m_s"].append(speed[k])
+            b["tractive_force_N"].append(ft[k])
+            b["pedal_force_N"].append(pedal[k])
+            b["iri_m_per_km"].append(iri[k])
+
+    def flush_series(self, vid: str) -> None:
+        b = self.series.pop(vid, None)
+        if not b or not b["t"]:
+            return
+        rr = self.rr
+        idx = [rr.TimeColumn("sim_time", duration=np.asarray(b["t"]))]
+        for name in ("speed_m_s", "tractive_force_N", "pedal_force_N", "iri_m_per_km"):
+            self.rec.send_columns(f"series/{vid}/{name}", indexes=idx,
+                                  columns=rr.Scalars.columns(scalars=np.asarray(b[name])))
+
+    def log_traversal(self, corridor: str, exit_s: float, travel_time_s: float) -> None:
+        self.rec.set_time("sim_time", duration=exit_s)
+        self.rec.log(f"corridors/{corridor}/travel_time_s", self.rr.Scalars(travel_time_s))
+
+    # -- at the end ----------------------------------------------------------------------
+    def finish(self, summary, stats) -> None:
+        for vid in list(self.series):
+            self.flush_series(vid)
+        rr = self.rr
+        md = summary.to_markdown(index=False, floatfmt=".1f") if _has_tabulate() else \
+            "```\n" + summary.to_string(index=False) + "\n```"
+        self.rec.log("corridors/summary", rr.TextDocument(
+            "# Corridor travel times [s]\n\n" + md + "\n\n## Run\n\n```json\n"
+            + json.dumps(stats, indent=2, default=float) + "\n```",
+            media_type=rr.MediaType.MARKDOWN), static=True)
+        self.rec.flush()
+        self.rec.disconnect()
+
+
+def _has_tabulate() -> bool:
+    try:
+        import tabulate  # noqa: F401
+        return True
+    except ImportError:
+        return False
+
+
+def options_dict(o: RerunOptions) -> dict:
+    return asdict(o)

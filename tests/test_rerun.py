@@ -1,0 +1,128 @@
+"""Rerun logs read back from the .rrd with the Rerun SDK (rerun.chunk.RrdReader)."""
+
+from collections import defaultdict
+
+import numpy as np
+import pytest
+from conftest import REPO
+
+from sumo_mobility import network, scenario, simulation
+from sumo_mobility.scenario import with_changes
+
+SC = REPO / "scenarios"
+
+
+def read_rrd(path):
+    """entity path -> list of record batches (as python dicts) from every chunk."""
+    from rerun.chunk import RrdReader
+    out = defaultdict(list)
+    for chunk in RrdReader(path).stream():
+        out[chunk.entity_path].append((chunk.is_static, chunk.to_record_batch().to_pydict()))
+    return out
+
+
+def seconds(td) -> float:
+    return td.total_seconds()
+
+
+@pytest.fixture(scope="module")
+def corridor_log(tmp_path_factory):
+    d = tmp_path_factory.mktemp("rerun")
+    running, commanded = {}, defaultdict(dict)
+    original = simulation.Session.step
+
+    def step(self):
+        t = original(self)
+        running[round(t, 6)] = self.lib.vehicle.getIDCount()
+        for vid, v in zip(self.ctl.fleet.ids, self.ctl.fleet.v_sent):
+            commanded[vid][round(t, 6)] = v
+        return t
+
+    simulation.Session.step = step
+    try:
+        s = with_changes(scenario.load(SC / "urban_corridor.toml"), end_s=900.0)
+        r = simulation.run(s, d)
+    finally:
+        simulation.Session.step = original
+    return r, read_rrd(r.files["rerun"]), running, commanded
+
+
+def test_the_entities_are_there(corridor_log):
+    r, log, _, _ = corridor_log
+    for entity in ("/network/edges", "/network/legend/scale", "/network/iri_scale", "/vehicles",
+                   "/settings", "/corridors/summary", "/corridors/main_eastbound/travel_time_s"):
+        assert entity in log, entity
+    assert any(e.startswith("/series/") and e.endswith("/speed_m_s") for e in log)
+    settings = log["/settings"][0][1]["TextDocument:text"][0][0]
+    assert "urban_corridor" in settings and "mass_kg" in settings
+
+
+def test_the_network_has_one_strip_per_edge(corridor_log):
+    r, log, _, _ = corridor_log
+    static, batch = log["/network/edges"][0]
+    assert static
+    n_edges = len(network.edge_table(r.scenario.net))
+    assert len(batch["LineStrips2D:strips"][0]) == n_edges
+    assert len(batch["LineStrips2D:colors"][0]) == n_edges
+
+
+def test_vehicle_points_equal_the_vehicles_sumo_had_running(corridor_log):
+    _, log, running, _ = corridor_log
+    points = {}
+    for _, b in log["/vehicles"]:
+        for t, pos in zip(b["sim_time"], b["Points2D:positions"]):
+            points[round(seconds(t), 6)] = len(pos)
+    assert len(points) > 800
+    for t, n in points.items():
+        assert n == running[t], t
+
+
+def test_the_time_range_matches_the_simulation(corridor_log):
+    r, log, running, _ = corridor_log
+    times = [seconds(t) for _, b in log["/vehicles"] for t in b["sim_time"]]
+    assert min(times) == pytest.approx(min(running)) and max(times) == pytest.approx(max(running))
+    assert max(times) <= r.scenario.end_s
+
+
+def test_a_logged_speed_series_is_what_the_controller_commanded(corridor_log):
+    _, log, _, commanded = corridor_log
+    series = [e for e in log if e.startswith("/series/") and e.endswith("/speed_m_s")]
+    assert len(series) == 50  # the default sample
+    for entity in series[:10]:
+        vid = entity.split("/")[2]
+        got = {round(seconds(t), 6): v[0] for _, b in log[entity]
+               for t, v in zip(b["sim_time"], b["Scalars:scalars"])}
+        assert len(got) > 5
+        for t, v in got.items():
+            assert v == pytest.approx(commanded[vid][t], abs=1e-9)
+
+
+def test_traversals_are_logged_as_they_happen(corridor_log):
+    r, log, _, _ = corridor_log
+    east = r.travel_times[r.travel_times["corridor"] == "main_eastbound"]
+    logged = sorted((seconds(t), v[0]) for _, b in log["/corridors/main_eastbound/travel_time_s"]
+                    for t, v in zip(b["sim_time"], b["Scalars:scalars"]))
+    assert len(logged) == len(east)
+    assert np.allclose([x for x, _ in logged], np.sort(east["exit_s"]), atol=1e-6)
+
+
+def test_rerun_off_writes_no_rrd(tmp_path):
+    s = scenario.load(SC / "paper_1000m.toml", [("rerun.mode", "off")])
+    r = simulation.run(s, tmp_path)
+    assert "rerun" not in r.files and not list(tmp_path.glob("*.rrd"))
+
+
+def test_cadence_logs_every_nth_step(tmp_path):
+    s = scenario.load(SC / "paper_1000m.toml", [("rerun.every_n_steps", 5)])
+    r = simulation.run(s, tmp_path)
+    log = read_rrd(r.files["rerun"])
+    times = sorted(seconds(t) for _, b in log["/vehicles"] for t in b["sim_time"])
+    assert len(times) > 5 and np.allclose(np.diff(times), 5.0)
+
+
+@pytest.mark.parametrize("key, value, words", [("rerun.mode", "film", "rerun.mode"),
+                                               ("rerun.every_n_steps", 0, "every_n_steps"),
+                                               ("rerun.mode", "connect", "address")])
+def test_bad_rerun_settings_are_named(key, value, words):
+    with pytest.raises(scenario.ScenarioError, match=words):
+        scenario.load(SC / "paper_1000m.toml", [(key, value)])
