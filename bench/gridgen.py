@@ -43,7 +43,8 @@ def make_grid(out_dir: Path, junctions: int, length_m: float = 200.0, lanes: int
   <input><net-file value="grid.net.xml"/><route-files value="grid.rou.xml"/></input>
   <time><begin value="0"/><end value="{end_s}"/><step-length value="1"/></time>
   <processing><ignore-route-errors value="true"/><time-to-teleport value="300"/></processing>
-  <report><no-step-log value="true"/><no-warnings value="true"/><duration-log.disable value="true"/></report>
+  <report><no-step-log value="true"/><no-warnings value="true"/>
+    <duration-log.disable value="true"/></report>
   <random_number><seed value="{seed}"/></random_number>
 </configuration>
 """)

@@ -36,8 +36,8 @@ def straight_sources() -> tuple[str, str]:
                       f'    <node id="t{k:02d}_1000" x="1000" y="{y}" type="priority"/>',
                       f'    <node id="t{k:02d}_end" x="1400" y="{y}" type="dead_end"/>']
             for part, a, b in (("run", "start", "1000"), ("out", "1000", "end")):
-                edges.append(f'    <edge id="t{k:02d}_{part}" from="t{k:02d}_{a}" to="t{k:02d}_{b}" '
-                             f'numLanes="1" speed="{TRACK_SPEED_M_S}">'
+                edges.append(f'    <edge id="t{k:02d}_{part}" from="t{k:02d}_{a}" '
+                             f'to="t{k:02d}_{b}" numLanes="1" speed="{TRACK_SPEED_M_S}">'
                              f'<param key="iri" value="{iri}"/></edge>')
     return "\n".join(nodes + ["</nodes>\n"]), "\n".join(edges + ["</edges>\n"])
 
@@ -69,8 +69,8 @@ def corridor_sources() -> tuple[str, str]:
         name = f"Cross Street {i}"
         for eid, a, b in ((f"N{i}in", f"n{i}", f"a{i}"), (f"N{i}out", f"a{i}", f"n{i}"),
                           (f"S{i}in", f"s{i}", f"a{i}"), (f"S{i}out", f"a{i}", f"s{i}")):
-            edges.append(f'    <edge id="{eid}" from="{a}" to="{b}" numLanes="1" speed="11.11" '
-                         f'name="{name}"><param key="iri" value="{iri}"/></edge>')
+            edges.append(f'    <edge id="{eid}" from="{a}" to="{b}" numLanes="1" '
+                         f'speed="11.11" name="{name}"><param key="iri" value="{iri}"/></edge>')
     return "\n".join(nodes + ["</nodes>\n"]), "\n".join(edges + ["</edges>\n"])
 
 

@@ -1,7 +1,6 @@
 """sumo_mobility: the internal-factor driveline model of vehicular mobility, for SUMO."""
 
-from .params import (EngineParams, GovernorParams, ModelParams, TransmissionParams,  # noqa: F401
-                     VehicleParams)
+from .params import EngineParams, GovernorParams, ModelParams, TransmissionParams, VehicleParams  # noqa: F401
 from .presets import get as preset  # noqa: F401
 from .runner import run  # noqa: F401
 

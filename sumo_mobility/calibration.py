@@ -29,8 +29,13 @@ import pandas as pd
 from scipy.optimize import least_squares
 
 from .mobility import SPEED_TARGET_M_S, steady_speed_paper_m_s
-from .params import (GovernorParams, ModelParams, TransmissionParams, VehicleParams,
-                     engine_for_static_gain)
+from .params import (
+    GovernorParams,
+    ModelParams,
+    TransmissionParams,
+    VehicleParams,
+    engine_for_static_gain,
+)
 from .response import DISTANCE_M, event_times
 
 MASS_BOUNDS_KG = (500.0, 40000.0)  # a small car to a loaded truck

@@ -78,7 +78,7 @@ def _cmd_run(args) -> int:
             tables = None
         print("\n1000 m times: SUMO with the controller vs the pure model (same preset and step)"
               " vs the paper's Table 2 (text where it differs)")
-        _print_table(paper_compare.compare(r, tables))
+        _print_table(paper_compare.compare(r, tables), floatfmt="{:.3f}")
     print(f"\nwritten: {', '.join(str(p) for p in r.files.values())}")
     return 0
 

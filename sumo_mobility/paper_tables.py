@@ -26,8 +26,8 @@ def find_paper_dir(explicit: str | os.PathLike | None = None) -> Path:
         candidates.append(Path(os.environ[ENV_VAR]))
     else:
         here = Path(__file__).resolve().parent
-        candidates += [here.parent.parent / "shared" / "paper", Path.cwd().parent / "shared" / "paper",
-                       Path.cwd() / "shared" / "paper"]
+        candidates += [here.parent.parent / "shared" / "paper",
+                       Path.cwd().parent / "shared" / "paper", Path.cwd() / "shared" / "paper"]
     for c in candidates:
         if all((c / f).is_file() for f in FILES):
             return c

@@ -187,7 +187,8 @@ class ModelParams:
 
 
 def engine_for_static_gain(governor: GovernorParams, transmission: TransmissionParams,
-                           vehicle: VehicleParams, static_gain: float, lag_s: float) -> EngineParams:
+                           vehicle: VehicleParams, static_gain: float,
+                           lag_s: float) -> EngineParams:
     """The engine whose Ke makes the whole chain's static gain equal ``static_gain`` [N/N]."""
     if static_gain <= 0 or lag_s <= 0:
         raise ValueError(f"static_gain and lag_s must be > 0, got {static_gain!r}, {lag_s!r}")

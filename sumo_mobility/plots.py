@@ -36,7 +36,8 @@ def step_responses(cal, path: Path, iris=(2.0, 3.0, 3.5), pedals=(50, 100, 150, 
             for fy, color in zip(pedals, ("C0", "C1", "C2", "C3")):
                 r = step_response(fit.params, iri, fy, t)
                 row[0].plot(t, r["speed_m_s"], style, color=color, lw=1,
-                            label=f"IRI {iri}, {fy} N" if iri == iris[0] or fy == pedals[0] else None)
+                            label=f"IRI {iri}, {fy} N"
+                            if iri == iris[0] or fy == pedals[0] else None)
                 row[1].plot(t, r["position_m"], style, color=color, lw=1)
         row[0].set(title=f"{fit.name}: speed", xlabel="t [s]", ylabel="v [m/s]")
         row[1].axhline(1000, color="k", lw=0.5)
@@ -65,7 +66,8 @@ def model_vs_paper(cal, path: Path) -> Path:
         ax.scatter(r["paper_s"][d], r["model_s"][d], color=c, label=label, s=30)
         ax.scatter(r["paper_s"][~d], r["model_s"][~d], facecolors="none", edgecolors=c, s=18)
     ax.axvline(1000 / 47, color="grey", ls=":", lw=1)
-    ax.text(1000 / 47 * 0.97, 6, "1000 m at 47 m/s", rotation=90, ha="right", va="bottom", fontsize=7)
+    ax.text(1000 / 47 * 0.97, 6, "1000 m at 47 m/s", rotation=90, ha="right", va="bottom",
+            fontsize=7)
     ax.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="paper Table 2 time [s]",
            ylabel="model time [s]", title="Model vs paper (filled: Table 1 pairs)")
     ax.legend(fontsize=8)

@@ -38,13 +38,15 @@ class RerunOptions:
     mode : ``off``, ``save`` (a .rrd in the run folder; no viewer needed), ``spawn`` (a
         local viewer) or ``connect`` (a running viewer at ``address``)
     address : for ``connect``, e.g. ``rerun+http://127.0.0.1:9876/proxy``
-    every_n_steps : log vehicles every N simulation steps
+    every_n_steps : log vehicle points every N simulation steps (the sampled vehicles'
+        series are kept at every step); the default 2 holds logging's cost at about
+        1,000 running vehicles under 15 % of the run (bench/rerun_overhead.py)
     series_vehicles : how many vehicles get time series (the first to depart)
     """
 
     mode: str = "save"
     address: str | None = None
-    every_n_steps: int = 1
+    every_n_steps: int = 2
     series_vehicles: int = 50
 
     def __post_init__(self):
@@ -128,7 +130,7 @@ class RerunLogger:
 
     def _log_legend(self, xy: np.ndarray) -> None:
         rr = self.rr
-        (x0, y0), (x1, y1) = xy.min(0), xy.max(0)
+        (x0, y0), (x1, _) = xy.min(0), xy.max(0)
         w = max(x1 - x0, 1.0)
         levels = np.arange(0.0, 8.5, 0.5)
         left, top, height = x0, y0 - 0.08 * w, 0.02 * w

@@ -14,8 +14,14 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import brentq
 
-from .mobility import (POS, SETTLING_READINGS, SPEED, full_system, mobility_only_system,
-                       steady_speed_paper_m_s)
+from .mobility import (
+    POS,
+    SETTLING_READINGS,
+    SPEED,
+    full_system,
+    mobility_only_system,
+    steady_speed_paper_m_s,
+)
 from .params import ModelParams
 from .stepper import discretize
 

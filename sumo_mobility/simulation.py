@@ -199,7 +199,7 @@ class _Controller:
         return info
 
     def depart(self, ids, t_state: float) -> None:
-        lib, net, V = self.lib, self.net, self.lib.vehicle
+        net, V = self.net, self.lib.vehicle
         n = len(ids)
         z = np.zeros((n, N_STATES))
         cols = {k: np.zeros(n) for k in ("model", "pedal", "pedal_const", "v_prev", "entry_odo",
@@ -212,7 +212,8 @@ class _Controller:
             try:
                 ridx = np.array([net.index[e] for e in route])
             except KeyError as exc:
-                raise SimulationError(f"vehicle {vid!r}: route edge {exc} not in the network")
+                raise SimulationError(f"vehicle {vid!r}: route edge {exc} not in the network") \
+                    from None
             ri = V.getRouteIndex(vid)
             pos = V.getLanePosition(vid)
             speed = V.getSpeed(vid)
@@ -253,7 +254,7 @@ class _Controller:
         for i in rows:
             vid = f.ids[i]
             last = len(self.routes[vid]) - 1
-            for ci, k0, k1 in self.route_corridors.get(vid, ()):
+            for ci, _k0, k1 in self.route_corridors.get(vid, ()):
                 if k1 == last and f.route_index[i] == k1:
                     # it left the network at the end of the corridor's last edge during the
                     # step; SUMO no longer reports it, so its last command dates the exit
@@ -305,7 +306,7 @@ class _Controller:
         crossed = np.flatnonzero(~f.polling & (f.odo >= f.end_odo))
         for i in crossed:
             vid = self.fleet.ids[i]
-            for ci, k0, k1 in self.route_corridors.get(vid, ()):
+            for ci, _k0, k1 in self.route_corridors.get(vid, ()):
                 if f.route_index[i] == k1:
                     self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i], f.odo[i]),
                                    f.end_odo[i])

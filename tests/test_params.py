@@ -2,8 +2,13 @@ import math
 
 import pytest
 
-from sumo_mobility.params import (EngineParams, GovernorParams, ModelParams, TransmissionParams,
-                                  VehicleParams)
+from sumo_mobility.params import (
+    EngineParams,
+    GovernorParams,
+    ModelParams,
+    TransmissionParams,
+    VehicleParams,
+)
 
 
 @pytest.mark.parametrize("klass, field, value", [

@@ -72,7 +72,7 @@ def test_vehicle_points_equal_the_vehicles_sumo_had_running(corridor_log):
     for _, b in log["/vehicles"]:
         for t, pos in zip(b["sim_time"], b["Points2D:positions"]):
             points[round(seconds(t), 6)] = len(pos)
-    assert len(points) > 800
+    assert len(points) > 400  # every 2nd of 900 steps (the default cadence)
     for t, n in points.items():
         assert n == running[t], t
 

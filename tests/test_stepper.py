@@ -3,7 +3,7 @@ import pytest
 from scipy import signal
 
 from sumo_mobility import presets
-from sumo_mobility.mobility import ACCEL, N_STATES, POS, SPEED, full_system
+from sumo_mobility.mobility import ACCEL, N_STATES, SPEED, full_system
 from sumo_mobility.params import READINGS, ModelParams
 from sumo_mobility.response import event_times, stepped_times
 from sumo_mobility.stepper import DiscreteBank, correct_speed, initial_state, step
