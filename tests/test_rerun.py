@@ -79,9 +79,17 @@ def test_vehicle_points_equal_the_vehicles_sumo_had_running(corridor_log):
 
 def test_the_time_range_matches_the_simulation(corridor_log):
     r, log, running, _ = corridor_log
+    every = r.scenario.rerun.every_n_steps
     times = [seconds(t) for _, b in log["/vehicles"] for t in b["sim_time"]]
-    assert min(times) == pytest.approx(min(running)) and max(times) == pytest.approx(max(running))
-    assert max(times) <= r.scenario.end_s
+    # vehicle points from the first step, then every N steps, up to the last one
+    assert min(times) == pytest.approx(min(running))
+    assert max(running) - (every - 1) * r.scenario.step_length_s - 1e-9 <= max(times) \
+        <= max(running)
+    # the sampled series are kept at every step, so together they span the run exactly
+    series = [seconds(t) for e, chunks in log.items() if e.startswith("/series/")
+              for _, b in chunks for t in b["sim_time"]]
+    assert min(series) == pytest.approx(min(running))
+    assert max(series) <= max(running) and max(series) <= r.scenario.end_s
 
 
 def test_a_logged_speed_series_is_what_the_controller_commanded(corridor_log):
