@@ -41,16 +41,17 @@ def measure(cfg_dir: Path, logging_on: bool) -> dict:
     for _ in range(warm):
         session.lib.simulationStep()
     session.adopt_running()
-    running, t0 = 0, time.perf_counter()
+    running, t0, c0 = 0, time.perf_counter(), time.process_time()
     for _ in range(k):
         session.step()
         running += len(session.ctl.fleet)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     session.close()
     session.result()  # flushes and closes the .rrd
     size = sum(p.stat().st_size for p in out.glob("*.rrd"))
     shutil.rmtree(out)
-    return {"wall_s": wall, "steps": k, "mean_running": running / k, "rrd_bytes": size}
+    return {"wall_s": wall, "cpu_s": cpu, "steps": k, "mean_running": running / k,
+            "rrd_bytes": size}
 
 
 def main(argv=None) -> int:
@@ -70,6 +71,9 @@ def main(argv=None) -> int:
     off, on = (best[m]["wall_s"] / best[m]["steps"] * 1e3 for m in (False, True))
     added = on / off - 1.0
     mb = best[True]["rrd_bytes"] / 1e6
+    cpu_off, cpu_on = (best[m]["cpu_s"] / best[m]["steps"] * 1e3 for m in (False, True))
+    print(f"process CPU time (all threads) of those runs: off {cpu_off:.2f}, on {cpu_on:.2f} "
+          f"ms/step")
     print(f"~{best[False]['mean_running']:.0f} vehicles running, {k} steps: logging off "
           f"{off:.2f} ms/step, on {on:.2f} ms/step (fastest of {args.repeats} each, "
           f"alternating); .rrd {mb:.1f} MB for {k} steps ({mb / k * 1e3:.0f} kB per step)")

@@ -5,7 +5,9 @@ Everything goes on a ``sim_time`` timeline (seconds of simulated time):
 * ``network/edges``: every edge once, as static line strips coloured by IRI on
   ``IRI_SCALE`` (labels: edge id and IRI), with ``network/legend`` drawing the scale;
 * ``vehicles``: all running vehicles as one batch of points per logged step, coloured
-  by speed, labelled with their ids;
+  by speed; each point carries its vehicle's class id, which the static annotation
+  context of ``vehicles`` maps to the vehicle id (its label), so the ids are not sent
+  again as strings with every frame;
 * ``series/<vehicle>/{speed_m_s,tractive_force_N,pedal_force_N,iri_m_per_km}`` for a
   sample of vehicles, buffered and sent in bulk with ``send_columns`` when the vehicle
   leaves (the speed is the one the controller commanded);
@@ -97,6 +99,8 @@ class RerunLogger:
             self.rec.connect_grpc(options.address)
         self._send_blueprint()
         self.series: dict[str, dict[str, list]] = {}
+        self.class_of: dict[str, int] = {}  # vehicle id -> class id (1..65535)
+        self._context_size = 0  # how many of them the logged annotation context holds
         self.sampled = 0
         self.steps = 0
 
@@ -168,11 +172,29 @@ class RerunLogger:
         self.steps += 1
         return (self.steps - 1) % self.opt.every_n_steps == 0
 
+    MAX_CLASS_IDS = 65535  # class ids are 16 bit
+
     def log_vehicles(self, t: float, ids, xy: np.ndarray, speed: np.ndarray) -> None:
         rr = self.rr
         self.rec.set_time("sim_time", duration=t)
-        self.rec.log("vehicles", rr.Points2D(xy * FLIP_Y, colors=speed_colors(speed), labels=ids,
-                                             radii=rr.Radius.ui_points(3.0)))
+        cls = self.class_of
+        for v in ids:
+            if v not in cls and len(cls) < self.MAX_CLASS_IDS:
+                cls[v] = len(cls) + 1
+        if len(cls) - self._context_size >= 500:  # a live viewer gets the labels as it goes
+            self._log_context()
+        if all(v in cls for v in ids):
+            ident = {"class_ids": np.fromiter((cls[v] for v in ids), np.uint16, len(ids))}
+        else:  # past 65,535 vehicles in one run: the ids go as labels again
+            ident = {"labels": list(ids)}
+        self.rec.log("vehicles", rr.Points2D(xy * FLIP_Y, colors=speed_colors(speed),
+                                             radii=rr.Radius.ui_points(3.0), **ident))
+
+    def _log_context(self) -> None:
+        rr = self.rr
+        self.rec.log("vehicles", rr.AnnotationContext(
+            [rr.AnnotationInfo(id=c, label=v) for v, c in self.class_of.items()]), static=True)
+        self._context_size = len(self.class_of)
 
     def wants_series(self, vid: str) -> bool:
         if self.sampled < self.opt.series_vehicles:
@@ -207,6 +229,7 @@ class RerunLogger:
 
     # -- at the end ----------------------------------------------------------------------
     def finish(self, summary, stats) -> None:
+        self._log_context()
         for vid in list(self.series):
             self.flush_series(vid)
         rr = self.rr

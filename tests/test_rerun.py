@@ -69,7 +69,9 @@ def test_the_network_has_one_strip_per_edge(corridor_log):
 def test_vehicle_points_equal_the_vehicles_sumo_had_running(corridor_log):
     _, log, running, _ = corridor_log
     points = {}
-    for _, b in log["/vehicles"]:
+    for static, b in log["/vehicles"]:
+        if static:
+            continue
         for t, pos in zip(b["sim_time"], b["Points2D:positions"]):
             points[round(seconds(t), 6)] = len(pos)
     assert len(points) > 400  # every 2nd of 900 steps (the default cadence)
@@ -77,10 +79,26 @@ def test_vehicle_points_equal_the_vehicles_sumo_had_running(corridor_log):
         assert n == running[t], t
 
 
+def test_each_point_carries_its_vehicles_id(corridor_log):
+    _, log, _, commanded = corridor_log
+    contexts = [b["AnnotationContext:context"][0][0] for static, b in log["/vehicles"]
+                if static and "AnnotationContext:context" in b]
+    final = max(contexts, key=len)  # the static context is rewritten as vehicles appear
+    label = {e["class_id"]: e["class_description"]["info"]["label"] for e in final}
+    assert len(set(label.values())) == len(label)
+    frames = [(t, c) for static, b in log["/vehicles"] if not static
+              for t, c in zip(b["sim_time"], b["Points2D:class_ids"])]
+    assert len(frames) > 400
+    for t, classes in frames[::37]:
+        t = round(seconds(t), 6)
+        running = {vid for vid, times in commanded.items() if t in times}
+        assert sorted(label[c] for c in classes) == sorted(running)
+
+
 def test_the_time_range_matches_the_simulation(corridor_log):
     r, log, running, _ = corridor_log
     every = r.scenario.rerun.every_n_steps
-    times = [seconds(t) for _, b in log["/vehicles"] for t in b["sim_time"]]
+    times = [seconds(t) for st, b in log["/vehicles"] if not st for t in b["sim_time"]]
     # vehicle points from the first step, then every N steps, up to the last one
     assert min(times) == pytest.approx(min(running))
     assert max(running) - (every - 1) * r.scenario.step_length_s - 1e-9 <= max(times) \
@@ -124,7 +142,7 @@ def test_cadence_logs_every_nth_step(tmp_path):
     s = scenario.load(SC / "paper_1000m.toml", [("rerun.every_n_steps", 5)])
     r = simulation.run(s, tmp_path)
     log = read_rrd(r.files["rerun"])
-    times = sorted(seconds(t) for _, b in log["/vehicles"] for t in b["sim_time"])
+    times = sorted(seconds(t) for st, b in log["/vehicles"] if not st for t in b["sim_time"])
     assert len(times) > 5 and np.allclose(np.diff(times), 5.0)
 
 
