@@ -20,8 +20,8 @@ Each step, after SUMO has moved the vehicles:
 from __future__ import annotations
 
 import json
-import logging
-import math
+import shutil
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,8 +36,6 @@ from .fleet import Fleet
 from .mobility import ACCEL, ENGINE, N_STATES, POS, SPEED
 from .scenario import Scenario
 from .stepper import DiscreteBank, step
-
-log = logging.getLogger(__name__)
 
 #: speedMode bits: 0 safe speed, 2 maximum deceleration, 3 right of way, 4 brake for red
 #: lights; speed limits are kept (bit 6 off).  SUMO's safe speed also bounds each step's
@@ -114,17 +112,17 @@ def _corridors(s: Scenario, net_path: Path, edges: pd.DataFrame, iri: pd.Series)
     return out
 
 
-def _sumo_command(s: Scenario, net_path: Path, out_dir: Path | None) -> list[str]:
+def _sumo_command(s: Scenario, net_path: Path, out_dir: Path) -> list[str]:
     cmd = ["sumo"]
     if s.sumocfg is not None:
         cmd += ["-c", str(s.sumocfg)]
         # outputs a config names go to the run folder, not next to the (maybe read-only) config
+        named = _config_outputs(s.sumocfg)
         for opt in ("tripinfo-output", "summary-output", "log", "vehroute-output",
                     "statistic-output", "error-log"):
-            if out_dir is not None:
+            if opt in named:
                 ext = ".txt" if opt in ("log", "error-log") else ".xml"
-                cmd += [f"--{opt}", str(out_dir / f"sumo_{opt.replace('-', '_')}{ext}")] \
-                    if opt in _config_outputs(s.sumocfg) else []
+                cmd += [f"--{opt}", str(out_dir / f"sumo_{opt.replace('-', '_')}{ext}")]
     cmd += ["-n", str(net_path), "-r", ",".join(map(str, s.routes))]
     if s.additional:
         cmd += ["-a", ",".join(map(str, s.additional))]
@@ -133,7 +131,7 @@ def _sumo_command(s: Scenario, net_path: Path, out_dir: Path | None) -> list[str
             "--time-to-teleport", repr(s.time_to_teleport_s),
             "--no-step-log", "true", "--duration-log.disable", "true",
             ]
-    if s.vehroute_exit_times and out_dir is not None:
+    if s.vehroute_exit_times:
         cmd += ["--vehroute-output", str(out_dir / "vehroutes.xml"),
                 "--vehroute-output.exit-times", "true",
                 "--vehroute-output.write-unfinished", "true"]
@@ -377,7 +375,9 @@ class Session:
         self.corridors = _corridors(s, net_path, self.net.edges, iri)
         self.trav = corr.TraversalLog(self.corridors)
         self.ctl = _Controller(s, self.lib, self.net, self.corridors, self.trav)
-        self.cmd = _sumo_command(s, net_path, self.out_dir)
+        # with no run folder, what SUMO itself writes goes to a scratch folder, removed at close
+        self._scratch = None if self.out_dir is not None else tempfile.mkdtemp(prefix="sumo_")
+        self.cmd = _sumo_command(s, net_path, self.out_dir or Path(self._scratch))
         self.logger = None
         # with no output folder nothing is written: a .rrd only where there is a run folder
         if write and (s.rerun.mode in ("spawn", "connect")
@@ -484,6 +484,9 @@ class Session:
             except Exception:  # already closed by the failure
                 pass
             self.started = False
+        if self._scratch is not None:
+            shutil.rmtree(self._scratch, ignore_errors=True)
+            self._scratch = None
 
     def result(self, write: bool = True) -> "RunResult":
         self.stats["running_at_end"] = len(self.ctl.fleet)
@@ -536,6 +539,3 @@ def _write(r: RunResult, out_dir: Path) -> dict:
     files["stats"].write_text(json.dumps(r.stats, indent=2, default=float) + "\n")
     return files
 
-
-def finite(x) -> bool:
-    return isinstance(x, (int, float)) and math.isfinite(x)

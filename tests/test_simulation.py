@@ -239,3 +239,11 @@ def test_from_to_corridor_takes_the_route_between():
     assert r.corridor_summary["length_m"].iloc[0] == pytest.approx(
         network.edge_table(s.net).set_index("edge_id").loc[["E1", "E2", "E3", "E4"],
                                                           "length_m"].sum())
+
+
+def test_without_an_output_folder_nothing_is_written_beside_the_config():
+    s = with_changes(scenario.load(SC / "bologna_acosta.toml"), end_s=120.0)
+    before = set(s.sumocfg.parent.iterdir())
+    r = simulation.run(s, None)
+    assert r.stats["departed"] > 0 and r.files == {}
+    assert set(s.sumocfg.parent.iterdir()) == before  # its tripinfo and log went elsewhere
