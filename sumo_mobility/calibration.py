@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
-from .mobility import SPEED_TARGET_M_S, steady_speed_paper_m_s
+from .mobility import SPEED_TARGET_M_S
 from .params import (
     GovernorParams,
     ModelParams,
@@ -98,8 +98,10 @@ def cell_times(p: ModelParams, cells: pd.DataFrame) -> tuple[np.ndarray, np.ndar
 
 
 def steady_distance_m(p: ModelParams) -> float:
-    """Where ``distance_drag`` comes to rest: α·β/(Ko·Av·Rw²) [m]."""
-    return steady_speed_paper_m_s(p) * 1.0
+    """Where ``distance_drag`` comes to rest: α·β/(Ko·Av·Rw²) [m] (the input's α·Ft/Mv
+    balanced by the c-term, c·x, with c = Ko·Av·Rw²·Ft/(β·Mv))."""
+    v = p.vehicle
+    return v.wheels_alpha * v.driving_wheels_beta / v.drag_term_kg_m
 
 
 def _log_rms(model_s, paper_s) -> float | None:

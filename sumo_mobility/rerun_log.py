@@ -19,7 +19,7 @@ Everything goes on a ``sim_time`` timeline (seconds of simulated time):
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
@@ -250,6 +250,3 @@ def _has_tabulate() -> bool:
     except ImportError:
         return False
 
-
-def options_dict(o: RerunOptions) -> dict:
-    return asdict(o)

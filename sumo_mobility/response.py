@@ -14,10 +14,12 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import brentq
 
+from .driveline import chain_state_space
 from .mobility import (
     POS,
     SETTLING_READINGS,
     SPEED,
+    STATES,
     full_system,
     mobility_only_system,
     steady_speed_paper_m_s,
@@ -107,7 +109,6 @@ def event_times(models: Sequence[ModelParams], iri, force, *, mobility_only: boo
 
 def step_response(p: ModelParams, iri: float, pedal_N: float, t_s: np.ndarray) -> dict:
     """Sampled response of every state (and Ft) to a pedal step, for plots and checks."""
-    from .driveline import chain_state_space
     t_s = np.asarray(t_s, float)
     a, b = full_system(p, iri, pedal_N)
     z = np.zeros(a.shape[0])
@@ -118,7 +119,6 @@ def step_response(p: ModelParams, iri: float, pedal_N: float, t_s: np.ndarray) -
         rows.append(z)
     states = np.array(rows)
     _, _, c = chain_state_space(p)
-    from .mobility import STATES
     out = {name: states[:, j] for j, name in enumerate(STATES)}
     out["tractive_force_N"] = states[:, :3] @ c
     out["t_s"] = t_s

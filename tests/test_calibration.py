@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from sumo_mobility import calibration, presets
+from sumo_mobility.calibration import BOUNDS
 
 
 def test_shipped_presets_are_what_the_fit_gives_today(calibration):
@@ -34,8 +35,7 @@ def test_fitted_parameters_stay_within_their_bounds(calibration):
     for r in calibration.readings:
         flat = r.params.flat()
         for name in r.free:
-            lo, hi = calibration.BOUNDS[name] if hasattr(calibration, "BOUNDS") else \
-                __import__("sumo_mobility.calibration").calibration.BOUNDS[name]
+            lo, hi = BOUNDS[name]
             assert lo * (1 - 1e-9) <= flat[name] <= hi * (1 + 1e-9)
 
 
