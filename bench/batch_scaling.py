@@ -35,7 +35,7 @@ def make_sweep(d: Path, end_s: float) -> Path:
 
 
 def measure(sweep: Path, jobs: int) -> dict:
-    from sumo_mobility import batch
+    from sumo_mobility.studies import batch
     out = Path(tempfile.mkdtemp(prefix=f"scaling{jobs}_"))
     t0 = time.perf_counter()
     r = batch.run_batch(sweep, out, jobs=jobs)

@@ -46,8 +46,8 @@ def _scenario(cfg_dir: Path, end_s: float):
 
 def child(mode: str, size: int, cfg_dir: Path) -> dict:
     from sumo_mobility import simulation
-    from sumo_mobility.rerun_log import RerunOptions
     from sumo_mobility.scenario import with_changes
+    from sumo_mobility.simulation.rerun_log import RerunOptions
     _, _, warm, k = SIZES[size]
     s = _scenario(cfg_dir, warm + k + 10)
     out = None
@@ -88,7 +88,7 @@ def _child_traci(session, warm: int, k: int) -> dict:
     import traci
 
     from sumo_mobility import simulation
-    from sumo_mobility.driver import driver_pedal, feedforward_gain
+    from sumo_mobility.model.driver import driver_pedal, feedforward_gain
     from sumo_mobility.network import sumo_binary
     if getattr(traci, "isLibsumo", lambda: False)() or os.environ.get("LIBSUMO_AS_TRACI"):
         raise SystemExit("traci is libsumo here (LIBSUMO_AS_TRACI): the baseline would be fake")

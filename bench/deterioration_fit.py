@@ -33,7 +33,7 @@ import pandas as pd
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from sumo_mobility import deterioration as det  # noqa: E402
+from sumo_mobility.maintenance import deterioration as det  # noqa: E402
 
 DATA = REPO.parent / "shared" / "data" / "ltpp_iri"
 LABELS = {"rate_per_yr": "rate m0 [1/yr]",

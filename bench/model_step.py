@@ -18,9 +18,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from sumo_mobility import physical, presets, vehicle_classes  # noqa: E402
-from sumo_mobility.params import VEHICLE_CLASSES  # noqa: E402
-from sumo_mobility.stepper import DiscreteBank, initial_state, step  # noqa: E402
+from sumo_mobility import vehicle_classes  # noqa: E402
+from sumo_mobility.model import physical, presets
+from sumo_mobility.model.params import VEHICLE_CLASSES  # noqa: E402
+from sumo_mobility.model.stepper import DiscreteBank, initial_state, step  # noqa: E402
 
 SIZES = (100, 1_000, 10_000, 100_000)
 TARGET_US = 0.3

@@ -35,7 +35,7 @@ from scipy.optimize import milp
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from sumo_mobility import programme as pg  # noqa: E402
+from sumo_mobility.maintenance import programme as pg  # noqa: E402
 
 TARGET_S = 10.0  # issue 14: 200 sections × 4 strategies × 15 years in at most 10 s
 N_SECTIONS, N_STRATEGIES, N_YEARS = 200, 4, 15

@@ -13,8 +13,8 @@ import sys
 import time
 from pathlib import Path
 
-from sumo_mobility import cost_runs as cr
-from sumo_mobility import programme_study as ps
+from sumo_mobility.studies import cost_runs as cr
+from sumo_mobility.studies import programme_study as ps
 
 ROOT = Path(__file__).resolve().parent.parent
 STUDY = ROOT / "scenarios" / "programme_synthetic_grid.toml"

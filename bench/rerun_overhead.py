@@ -40,8 +40,8 @@ def _switch(session, logger) -> None:
 
 def measure(cfg_dir: Path, blocks: int, block_steps: int) -> dict:
     from sumo_mobility import simulation
-    from sumo_mobility.rerun_log import RerunOptions
     from sumo_mobility.scenario import with_changes
+    from sumo_mobility.simulation.rerun_log import RerunOptions
     _, _, warm, _ = SIZES[1000]
     steps = blocks * block_steps
     s = with_changes(_scenario(cfg_dir, warm + steps + 10), rerun=RerunOptions(mode="save"))

@@ -30,9 +30,9 @@ import pandas as pd
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from sumo_mobility import cost_runs as cr  # noqa: E402
-from sumo_mobility import deterioration as det  # noqa: E402
-from sumo_mobility.road_user_cost import UnitCosts  # noqa: E402
+from sumo_mobility.maintenance import deterioration as det  # noqa: E402
+from sumo_mobility.maintenance.road_user_cost import UnitCosts  # noqa: E402
+from sumo_mobility.studies import cost_runs as cr  # noqa: E402
 
 BASE = REPO / "scenarios" / "urban_corridor.toml"
 LEVELS = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0)

@@ -19,7 +19,10 @@ class UserError(Exception):
 
 
 def _cmd_paper(args) -> int:
-    from . import calibration, paper_report, paper_tables, presets
+    from .model import presets
+    from .paper import calibration
+    from .paper import report as paper_report
+    from .paper import tables as paper_tables
 
     tables = paper_tables.load(args.paper_dir)
     cal = calibration.calibrate(tables, fit_on=args.fit_on)
@@ -27,7 +30,7 @@ def _cmd_paper(args) -> int:
         Path(args.write_presets).write_text(presets.to_json(cal))
         log.info("presets written to %s", args.write_presets)
     if args.plots:
-        from . import plots
+        from .paper import plots
         out = Path(args.plots)
         out.mkdir(parents=True, exist_ok=True)
         plots.step_responses(cal, out / "step_responses.png")
@@ -41,8 +44,8 @@ def _cmd_paper(args) -> int:
 
 
 def _cmd_batch(args) -> int:
-    from . import batch
-    from .scenario import parse_set
+    from .scenario.scenario_file import parse_set
+    from .studies import batch
 
     r = batch.run_batch(args.sweep, args.out, jobs=args.jobs, scheduler=args.scheduler,
                         resume=args.resume, progress=not args.no_progress,
@@ -60,7 +63,7 @@ def _cmd_batch(args) -> int:
 
 
 def _cmd_batch_report(args) -> int:
-    from . import batch_report
+    from .studies import batch_report
     df, files = batch_report.report(args.dir, args.out)
     _print_table(batch_report.overview(df), "{:.1f}")
     print("\nplots: " + ", ".join(map(str, files)))
@@ -78,8 +81,8 @@ def _seeds(text: str | None) -> list[int] | None:
 
 
 def _cmd_prioritize(args) -> int:
-    from . import study
-    from .scenario import parse_set
+    from .scenario.scenario_file import parse_set
+    from .studies import prioritize_study as study
 
     r = study.run_study(args.file, args.out, jobs=args.jobs, scheduler=args.scheduler,
                         resume=args.resume, progress=not args.no_progress,
@@ -111,8 +114,8 @@ def _cmd_prioritize(args) -> int:
 
 
 def _cmd_programme(args) -> int:
-    from . import programme_study as ps
-    from .scenario import parse_set
+    from .scenario.scenario_file import parse_set
+    from .studies import programme_study as ps
 
     r = ps.run(args.study, args.out, set_values=parse_set(args.set), jobs=args.jobs)
     res, cur = r.result, r.study.unit.currency
@@ -155,8 +158,8 @@ def _print_table(df, floatfmt="{:.2f}") -> None:
 
 
 def _cmd_run(args) -> int:
-    from . import runner
-    from .scenario import parse_set
+    from .scenario.scenario_file import parse_set
+    from .simulation import runner
 
     sets = list(args.set)
     if args.rerun:
@@ -187,7 +190,8 @@ def _cmd_run(args) -> int:
         print("\nCorridor travel times [s]")
         _print_corridors(r.corridor_summary)
     if s.compare_paper:
-        from . import paper_compare, paper_tables
+        from .paper import compare as paper_compare
+        from .paper import tables as paper_tables
         try:
             tables = paper_tables.load(args.paper_dir)
         except FileNotFoundError as exc:
@@ -206,7 +210,7 @@ def _cmd_iri_show(args) -> int:
     if args.gui:
         import tempfile
 
-        from . import gui
+        from .simulation import gui
         with tempfile.TemporaryDirectory() as d:
             settings = gui.write_settings(Path(d) / gui.SETTINGS_FILE)
             shot = gui.show_network(Path(args.net), settings,

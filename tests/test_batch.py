@@ -17,9 +17,10 @@ import pandas as pd
 import pytest
 from conftest import REPO, workers_of
 
-from sumo_mobility import batch, closure, response, sweep
-from sumo_mobility.presets import get as preset
-from sumo_mobility.scenario import Scenario, ScenarioError
+from sumo_mobility.model import response
+from sumo_mobility.model.presets import get as preset
+from sumo_mobility.scenario import Scenario, ScenarioError, closure, sweep
+from sumo_mobility.studies import batch
 
 SC = REPO / "scenarios"
 BIN = Path(sys.executable).parent
@@ -439,7 +440,7 @@ def test_the_shipped_paper_sweep_reproduces_the_model_in_every_cell(tmp_path):
         # SUMO at dt = 1 s against the exact event time: within 0.01 s (measured 0.003 s)
         assert np.all(np.abs(d["mean_s"] - want) < 0.01), (name, iri, force)
         assert d["mean_s"].nunique() == 1  # every seed the same: the model is deterministic
-    from sumo_mobility import batch_report
+    from sumo_mobility.studies import batch_report
     _, files = batch_report.report(tmp_path)
     assert files and all(f.stat().st_size > 10_000 for f in files)
 

@@ -15,7 +15,8 @@ import pandas as pd
 import pytest
 from conftest import REPO, workers_of
 
-from sumo_mobility import batch, cli
+from sumo_mobility import cli
+from sumo_mobility.studies import batch
 
 pytestmark = pytest.mark.faults
 
@@ -220,7 +221,7 @@ def test_a_dask_worker_killed_mid_run_is_a_recorded_failure_and_resume_completes
     def kill_when_running():
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and worker.poll() is None:
-            if any("sumo_mobility.worker" in _cmdline(p) for p in _children(worker.pid)):
+            if any("sumo_mobility.studies.worker" in _cmdline(p) for p in _children(worker.pid)):
                 worker.kill()
                 killed.set()
                 return
@@ -270,11 +271,11 @@ def test_a_run_whose_batch_is_gone_stops_at_once_and_a_batch_as_pid_1_is_no_orph
     spec = {"run_id": "x", "index": 0, "variant": "", "settings": [], "error": None,
             "base": str(REPO / "scenarios" / "paper_track.toml"), "overrides": []}
     (tmp_path / "spec.json").write_text(json.dumps(spec))
-    gone = subprocess.run([sys.executable, "-m", "sumo_mobility.worker",
+    gone = subprocess.run([sys.executable, "-m", "sumo_mobility.studies.worker",
                            str(tmp_path / "spec.json"), str(tmp_path), "0", str(_dead_pid())],
                           capture_output=True, text=True, timeout=120)
     assert gone.returncode == 1 and not (tmp_path / "result.json").exists()
-    ours = subprocess.run([sys.executable, "-m", "sumo_mobility.worker",
+    ours = subprocess.run([sys.executable, "-m", "sumo_mobility.studies.worker",
                            str(tmp_path / "spec.json"), str(tmp_path), "0", str(os.getpid())],
                           capture_output=True, text=True, timeout=300)
     assert ours.returncode == 0, ours.stderr

@@ -15,8 +15,11 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
-from sumo_mobility import batch, cli, lockfile, prioritize, study
+from sumo_mobility import cli
 from sumo_mobility.scenario import ScenarioError
+from sumo_mobility.simulation import lockfile
+from sumo_mobility.studies import batch, prioritize
+from sumo_mobility.studies import prioritize_study as study
 
 SC = REPO / "scenarios"
 BIN = Path(sys.executable).parent

@@ -4,12 +4,13 @@ from importlib import resources
 import numpy as np
 import pytest
 
-from sumo_mobility import calibration, presets
-from sumo_mobility.calibration import BOUNDS
+from sumo_mobility.model import presets
+from sumo_mobility.paper import calibration
+from sumo_mobility.paper.calibration import BOUNDS
 
 
 def test_shipped_presets_are_what_the_fit_gives_today(calibration):
-    shipped = json.loads(resources.files("sumo_mobility").joinpath("presets.json").read_text())
+    shipped = json.loads(resources.files("sumo_mobility.model").joinpath("presets.json").read_text())
     fitted = {r.name: r for r in calibration.readings if r.rms_log_error_diagonal is not None}
     assert set(shipped["presets"]) == set(fitted)
     for name, entry in shipped["presets"].items():
@@ -40,7 +41,7 @@ def test_fitted_parameters_stay_within_their_bounds(calibration):
 
 
 def test_settling47_reaches_47_m_s():
-    from sumo_mobility.mobility import steady_speed_paper_m_s
+    from sumo_mobility.model.mobility import steady_speed_paper_m_s
     assert steady_speed_paper_m_s(presets.get("settling47")) == pytest.approx(47.0, rel=1e-12)
 
 
@@ -57,13 +58,13 @@ def test_fit_on_full_table_is_available(paper_tables):
 
 
 def test_missing_tables_are_a_clear_error(tmp_path):
-    from sumo_mobility import paper_tables
+    from sumo_mobility.paper import tables as paper_tables
     with pytest.raises(FileNotFoundError, match="table1.csv"):
         paper_tables.load(tmp_path)
 
 
 def test_malformed_table_names_the_file_and_column(tmp_path, paper_tables):
-    from sumo_mobility import paper_tables as pt
+    from sumo_mobility.paper import tables as pt
     for f in pt.FILES:
         (tmp_path / f).write_text((paper_tables.source / f).read_text())
     t2 = (tmp_path / "table2.csv").read_text().replace("time_s", "seconds")

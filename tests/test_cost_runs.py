@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from sumo_mobility import cost_runs as cr
-from sumo_mobility.road_user_cost import RoadUserCostError, UnitCosts
+from sumo_mobility.maintenance.road_user_cost import RoadUserCostError, UnitCosts
+from sumo_mobility.studies import cost_runs as cr
 
 ROOT = Path(__file__).resolve().parent.parent
 BASE = ROOT / "scenarios" / "urban_corridor.toml"

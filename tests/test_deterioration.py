@@ -7,8 +7,8 @@ import pandas as pd
 import pytest
 from conftest import SHARED
 
-from sumo_mobility import deterioration as det
-from sumo_mobility.deterioration import DeteriorationError, ProgressionParams
+from sumo_mobility.maintenance import deterioration as det
+from sumo_mobility.maintenance.deterioration import DeteriorationError, ProgressionParams
 
 LTPP = SHARED / "data" / "ltpp_iri"
 TRUE = ProgressionParams(rate_per_yr=0.03, freeze_coef_per_yr_per_kCd=0.02,

@@ -2,8 +2,9 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from sumo_mobility import calibration, driveline, presets
-from sumo_mobility.params import ModelParams
+from sumo_mobility.model import driveline, presets
+from sumo_mobility.model.params import ModelParams
+from sumo_mobility.paper import calibration
 
 
 @pytest.mark.parametrize("name", presets.names())
@@ -49,7 +50,7 @@ def test_time_constants_are_physically_plausible():
 
 
 def test_literal_reading_steady_speed_ignores_force_and_iri():
-    from sumo_mobility.mobility import mobility_tf, steady_speed_paper_m_s
+    from sumo_mobility.model.mobility import mobility_tf, steady_speed_paper_m_s
     p = ModelParams()
     for iri, ft in [(2.0, 4500.0), (3.5, 17750.0), (6.0, 9000.0)]:
         assert ft * driveline.static_gain(mobility_tf(p, iri, ft)) == pytest.approx(

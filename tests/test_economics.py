@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from sumo_mobility import economics as eco
+from sumo_mobility.maintenance import economics as eco
 
 
 def test_discount_factors_year_zero_is_undiscounted():
@@ -113,6 +113,6 @@ def test_residual_value_is_straight_line():
 
 
 def test_eirr_stays_inside_the_bracket_it_is_given():
-    from sumo_mobility import economics as eco
+    from sumo_mobility.maintenance import economics as eco
     r = eco.eirr([-100.0, 155.0], bracket=(0.6, 1.0))  # the root, 55 %, is outside
     assert r.rate != r.rate and "60%" in r.reason

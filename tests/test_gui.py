@@ -13,7 +13,8 @@ from conftest import REPO
 from matplotlib.colors import rgb_to_hsv
 from matplotlib.image import imread
 
-from sumo_mobility import cli, gui, scenario, simulation
+from sumo_mobility import cli, scenario, simulation
+from sumo_mobility.simulation import gui
 
 SC = REPO / "scenarios"
 NET = REPO / "networks" / "urban_corridor" / "urban_corridor.net.xml"

@@ -12,7 +12,8 @@ import time
 import pytest
 from conftest import REPO
 
-from sumo_mobility import cli, lockfile
+from sumo_mobility import cli
+from sumo_mobility.simulation import lockfile
 
 pytestmark = pytest.mark.faults
 

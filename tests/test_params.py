@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from sumo_mobility.params import (
+from sumo_mobility.model.params import (
     EngineParams,
     GovernorParams,
     ModelParams,

@@ -7,7 +7,8 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
-from sumo_mobility import scenario, simulation, vehicle_classes
+from sumo_mobility import scenario, simulation
+from sumo_mobility.model import vehicle_classes
 
 NET = REPO / "networks" / "iri_test_road" / "iri_test_road.net.xml"
 SC = REPO / "scenarios"

@@ -9,9 +9,9 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
-from sumo_mobility import prioritize as pz
-from sumo_mobility import study
 from sumo_mobility.scenario import ScenarioError
+from sumo_mobility.studies import prioritize as pz
+from sumo_mobility.studies import prioritize_study as study
 
 SC = REPO / "scenarios"
 

@@ -6,9 +6,16 @@ import math
 import numpy as np
 import pytest
 
-from sumo_mobility import economics as eco
-from sumo_mobility import programme as pg
-from sumo_mobility.programme import Programme, ProgrammeError, Section, Strategy, Treatment, solve
+from sumo_mobility.maintenance import economics as eco
+from sumo_mobility.maintenance import programme as pg
+from sumo_mobility.maintenance.programme import (
+    Programme,
+    ProgrammeError,
+    Section,
+    Strategy,
+    Treatment,
+    solve,
+)
 
 N_YEARS = 5
 CATALOGUE = (Treatment("reseal", 6.0, 1.6, 6.0), Treatment("overlay", 22.0, 1.2, 12.0),

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from sumo_mobility import cli, network
-from sumo_mobility import programme_study as ps
+from sumo_mobility.studies import programme_study as ps
 
 ROOT = Path(__file__).resolve().parent.parent
 SCEN = ROOT / "scenarios"

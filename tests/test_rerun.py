@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 from conftest import REPO
 
-from sumo_mobility import fleet, network, scenario, simulation
+from sumo_mobility import network, scenario, simulation
 from sumo_mobility.scenario import with_changes
+from sumo_mobility.simulation import fleet
 
 SC = REPO / "scenarios"
 

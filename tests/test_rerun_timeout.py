@@ -15,7 +15,7 @@ import pytest
 from conftest import REPO
 
 from sumo_mobility import scenario
-from sumo_mobility.rerun_log import EXIT_GRACE_S, TIMEOUT_S, RerunOptions
+from sumo_mobility.simulation.rerun_log import EXIT_GRACE_S, TIMEOUT_S, RerunOptions
 
 SC = REPO / "scenarios"
 #: Python, SUMO and Rerun start-up and the short run itself, on a loaded 2-core machine [s]
@@ -163,7 +163,7 @@ def test_the_wait_at_the_end_is_the_options_timeout(tmp_path):
             import time
             from types import SimpleNamespace
             import numpy as np
-            from sumo_mobility.rerun_log import RerunLogger, RerunOptions
+            from sumo_mobility.simulation.rerun_log import RerunLogger, RerunOptions
             opt = RerunOptions(mode="connect", address={_address(viewer.port)!r},
                                timeout_s=1.5)
             lg = RerunLogger(opt, SimpleNamespace(name="stalled", seed=1), None)

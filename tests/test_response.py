@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
-from sumo_mobility import presets
-from sumo_mobility.response import event_times
+from sumo_mobility.model import presets
+from sumo_mobility.model.response import event_times
 
 IRIS = np.array([1.0, 1.5, 2.0, 3.0, 3.5, 5.0, 8.0])
 PEDALS = np.array([30.0, 50.0, 100.0, 150.0, 200.0])
@@ -44,7 +44,7 @@ def test_distance_reading_matches_its_closed_form():
 def test_settling_time_is_monotone_where_the_response_does_not_oscillate():
     # Below IRI = 2·sqrt(c) eq. 13 is underdamped and v overshoots 47 m/s, so the
     # 2 % settling time may rise with force there; above it, it must not.
-    from sumo_mobility.mobility import drag_rate
+    from sumo_mobility.model.mobility import drag_rate
     p = presets.get("settling47")
     ii, pp = np.meshgrid(IRIS, PEDALS, indexing="ij")
     t = event_times([p] * ii.size, ii.ravel(), pp.ravel()).reshape(ii.shape)

@@ -7,8 +7,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sumo_mobility import road_user_cost as ruc
-from sumo_mobility.road_user_cost import ClassCosts, RoadUserCostError, UnitCosts
+from sumo_mobility.maintenance import road_user_cost as ruc
+from sumo_mobility.maintenance.road_user_cost import ClassCosts, RoadUserCostError, UnitCosts
 
 LEVELS = (1.0, 2.0, 4.0)
 

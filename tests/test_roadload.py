@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from sumo_mobility import physical as ph
-from sumo_mobility import roadload as rl
-from sumo_mobility import scenario, vehicle_classes
-from sumo_mobility.params import VEHICLE_CLASSES, PhysicalParams, RoadLoadParams
+from sumo_mobility import scenario
+from sumo_mobility.model import physical as ph
+from sumo_mobility.model import roadload as rl
+from sumo_mobility.model import vehicle_classes
+from sumo_mobility.model.params import VEHICLE_CLASSES, PhysicalParams, RoadLoadParams
 
 CAR = vehicle_classes.physical_defaults("car")
 REF = 1.0

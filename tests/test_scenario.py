@@ -19,7 +19,7 @@ def test_shipped_scenarios_load(path):
 
 @pytest.mark.parametrize("path", SWEEPS, ids=lambda p: p.name)
 def test_shipped_sweeps_plan_every_run(path):
-    from sumo_mobility import sweep
+    from sumo_mobility.scenario import sweep
     sw = sweep.load(path)
     assert sw.runs and not any(r.error for r in sw.runs)
     assert len({r.run_id for r in sw.runs}) == len(sw.runs)

@@ -8,8 +8,9 @@ import pytest
 import sumolib
 from conftest import REPO
 
-from sumo_mobility import network, presets, scenario, simulation
-from sumo_mobility.response import stepped_times
+from sumo_mobility import network, scenario, simulation
+from sumo_mobility.model import presets
+from sumo_mobility.model.response import stepped_times
 from sumo_mobility.scenario import with_changes
 
 SC = REPO / "scenarios"

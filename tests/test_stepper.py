@@ -2,11 +2,11 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from sumo_mobility import presets
-from sumo_mobility.mobility import ACCEL, N_STATES, SPEED, full_system
-from sumo_mobility.params import READINGS, ModelParams
-from sumo_mobility.response import event_times, stepped_times
-from sumo_mobility.stepper import DiscreteBank, correct_speed, initial_state, step
+from sumo_mobility.model import presets
+from sumo_mobility.model.mobility import ACCEL, N_STATES, SPEED, full_system
+from sumo_mobility.model.params import READINGS, ModelParams
+from sumo_mobility.model.response import event_times, stepped_times
+from sumo_mobility.model.stepper import DiscreteBank, correct_speed, initial_state, step
 
 
 def _model(reading):

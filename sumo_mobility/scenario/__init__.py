@@ -1,0 +1,23 @@
+"""The scenario layer: a TOML file → validated, frozen :class:`Scenario` (paths resolved,
+presets expanded, the user's .sumocfg read), the options of Rerun and of the outputs, sweeps.
+
+- :mod:`.scenario_file`: the scenario file and :class:`Scenario`;
+- :mod:`.sumocfg`: the user's SUMO configuration, read as ``sumo -c`` reads it;
+- :mod:`.rerun_options`: the ``[rerun]`` options;
+- :mod:`.sweep`: sweep files, expanded into runs;
+- :mod:`.closure`: every input file a scenario reads (for Dask workers);
+- :mod:`.provenance`: the versions that made a result.
+"""
+
+from .scenario_file import (  # noqa: F401
+    SUMO_OPTIONS,
+    Corridor,
+    Scenario,
+    ScenarioError,
+    VehicleSpec,
+    from_dict,
+    load,
+    parse_set,
+    read_toml,
+    with_changes,
+)

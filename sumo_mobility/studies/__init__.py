@@ -1,0 +1,2 @@
+"""Studies over many runs: batch sweeps (local processes or Dask), prioritisation and
+multi-year works programmes, with their reports."""

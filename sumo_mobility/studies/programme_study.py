@@ -1,0 +1,520 @@
+"""A multi-year works programme study, from a TOML file to an agency's reports.
+
+:mod:`sumo_mobility.maintenance.programme` chooses the programme and :mod:`sumo_mobility.studies.cost_runs`
+draws the road-user cost curves; this module joins them for a network and writes what an
+agency reads.  The order matters because the simulation is the slow part:
+
+1. the study file is read and checked against the base scenario's network *before* any
+   run, so bad input costs nothing (each error names the file, the entry and the value);
+2. the network runs at a few uniform IRI levels (``OUT/levels``, resumable: a study
+   interrupted mid-way resumes without re-running finished runs) and the curves are drawn;
+3. the programme is solved (NPV, BCR >= ``min_bcr``, budgets per year, targets);
+4. its network state is simulated directly in the check years (``OUT/states``, resumable)
+   and the gap between simulated and predicted road-user cost is reported, over 10 %
+   flagged: the curves assume an edge's cost depends on its own IRI only;
+5. the sensitivity re-solves without new runs: only money and discounting change.
+
+Sections are homogeneous groups of edges.  A section's IRI is the lane-km weighted mean of
+its edges' IRI today; it grows as IRI0·exp(r·t) (docs/deterioration.md) and every edge of
+the section takes the section's IRI in the cost curves and in the check runs.  Edges in no
+section grow at the same rate from their own IRI and are never treated.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from ..maintenance import programme as pg
+from ..maintenance import road_user_cost as ruc
+from ..scenario import scenario_file as scn
+from . import cost_runs as cr
+from .prioritize import _number, scenario_iri
+
+#: The LTPP-fitted progression rate of flexible pavements, m0 of IRI = IRI0·exp(m0·t)
+#: [1/yr] (docs/deterioration.md, "flexible"); a study sets its own with
+#: ``deterioration.rate_per_yr``.
+FLEXIBLE_RATE_PER_YR = 0.0294
+#: carriageway width per lane when a section gives no ``width_m`` [m] (a common urban lane)
+LANE_WIDTH_M = 3.5
+#: the relative change of each sensitivity parameter, down and up
+SENSITIVITY_STEP = 0.20
+
+KEYS = {"name", "base", "set", "seeds", "levels", "period_yr", "discount_rate",
+        "traffic_growth_per_yr", "carry_over", "budget_per_yr", "budgets", "max_poor_share",
+        "min_bcr", "max_works", "check_years", "periods_per_year", "routine_cost_per_lane_km_yr",
+        "deterioration", "money", "treatments", "sections", "sections_from", "conflicts"}
+TREATMENT_KEYS = {"name", "unit_cost_per_m2", "iri_after_m_per_km", "service_life_yr"}
+SECTION_KEYS = {"name", "edges", "width_m"}
+MONEY_KEYS = {"currency", "value_of_time_scale", "fuel_price_per_l"}
+
+
+class ProgrammeStudyError(ValueError):
+    """A programme study that can't run; the message names the file, the entry and the value."""
+
+
+@dataclass(frozen=True)
+class StudySection:
+    """A section and the edges it is made of (``section.iri_m_per_km`` is today's)."""
+
+    section: pg.Section
+    edges: tuple
+
+
+@dataclass(frozen=True, eq=False)
+class ProgrammeStudy:
+    """A study file, read and checked (nothing run yet)."""
+
+    name: str
+    source: Path
+    base: Path
+    base_set: tuple
+    seeds: tuple
+    levels: tuple
+    sections: tuple                 # StudySection
+    catalogue: tuple                # pg.Treatment
+    period_yr: int
+    discount_rate: float
+    traffic_growth_per_yr: float
+    carry_over: bool
+    budget_by_yr: dict
+    max_poor_share: float | None
+    min_bcr: float
+    max_works: int
+    check_years: tuple
+    periods_per_year: float
+    routine_cost_per_lane_km_yr: float
+    rate_per_yr: float
+    rate_source: str
+    unit: ruc.UnitCosts
+    iri_today: dict                 # every edge of the network: IRI [m/km]
+    conflicts: tuple = ()
+
+    def options(self) -> dict:
+        return {"base": str(self.base), "set": dict(self.base_set), "seeds": list(self.seeds),
+                "levels": list(self.levels), "period_yr": self.period_yr,
+                "discount_rate": self.discount_rate,
+                "traffic_growth_per_yr": self.traffic_growth_per_yr,
+                "carry_over": self.carry_over,
+                "budget_by_yr": {str(k): v for k, v in self.budget_by_yr.items()},
+                "max_poor_share": self.max_poor_share, "min_bcr": self.min_bcr,
+                "max_works": self.max_works, "check_years": list(self.check_years),
+                "periods_per_year": self.periods_per_year,
+                "routine_cost_per_lane_km_yr": self.routine_cost_per_lane_km_yr,
+                "rate_per_yr": self.rate_per_yr, "rate_source": self.rate_source,
+                "currency": self.unit.currency,
+                "catalogue": [dataclasses.asdict(t) for t in self.catalogue]}
+
+
+# -- reading ------------------------------------------------------------------------------
+
+def _err(src, where, msg) -> ProgrammeStudyError:
+    return ProgrammeStudyError(f"{src}: {where}: {msg}")
+
+
+def _num(v, src, where, **kw) -> float:
+    try:
+        return _number(v, src, where, **kw)
+    except ValueError as exc:
+        raise ProgrammeStudyError(str(exc)) from None
+
+
+def _flag(v, src, where) -> bool:
+    if not isinstance(v, bool):
+        raise _err(src, where, f"must be true or false, got {v!r}")
+    return v
+
+
+def _int(v, src, where, low) -> int:
+    if isinstance(v, bool) or not isinstance(v, int) or v < low:
+        raise _err(src, where, f"must be a whole number >= {low}, got {v!r}")
+    return int(v)
+
+
+def _treatments(raw, src) -> tuple:
+    items = raw.get("treatments")
+    if not isinstance(items, list) or not items:
+        raise _err(src, "treatments", "needs [[treatments]] (name, unit_cost_per_m2, "
+                                      "iri_after_m_per_km, service_life_yr)")
+    out = []
+    for i, t in enumerate(items):
+        where = f"treatments[{i}] {t.get('name', '') if isinstance(t, dict) else ''!r}"
+        if not isinstance(t, dict):
+            raise _err(src, where, f"must be a table, got {t!r}")
+        bad = sorted(set(t) - TREATMENT_KEYS)
+        missing = sorted(TREATMENT_KEYS - set(t))
+        if bad or missing:
+            raise _err(src, where, f"unknown key(s) {bad}" if bad else f"needs {missing}")
+        cost = _num(t["unit_cost_per_m2"], src, f"{where}.unit_cost_per_m2", low=0,
+                    strict=True, why="a treatment's cost per m² of carriageway, > 0")
+        after = _num(t["iri_after_m_per_km"], src, f"{where}.iri_after_m_per_km", low=0,
+                     strict=True)
+        life = _num(t["service_life_yr"], src, f"{where}.service_life_yr", low=0, strict=True)
+        out.append(pg.Treatment(str(t["name"]), cost, after, life))
+    names = [t.name for t in out]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise _err(src, "treatments", f"names repeated: {dup}")
+    return tuple(out)
+
+
+def _section_specs(raw, src) -> list:
+    """[(name, edges, width or None)] from ``sections`` or the prioritize study's blocks."""
+    if "sections" in raw:
+        items = raw["sections"]
+        if not isinstance(items, list) or not items:
+            raise _err(src, "sections", f"must be a non-empty list of {{name, edges, width_m}},"
+                                        f" got {items!r}")
+        out = []
+        for i, s in enumerate(items):
+            where = f"sections[{i}] {s.get('name', '') if isinstance(s, dict) else ''!r}"
+            if not isinstance(s, dict) or "name" not in s:
+                raise _err(src, where, f"must be a table with name and edges, got {s!r}")
+            bad = sorted(set(s) - SECTION_KEYS)
+            if bad:
+                raise _err(src, where, f"unknown key(s) {bad}; known: {sorted(SECTION_KEYS)}")
+            edges = s.get("edges")
+            if not isinstance(edges, list) or not edges:
+                raise _err(src, f"{where}.edges", f"a section needs at least one edge, got "
+                                                  f"{edges!r}")
+            width = None if "width_m" not in s else _num(
+                s["width_m"], src, f"{where}.width_m", low=0, strict=True)
+            out.append((str(s["name"]), tuple(str(e) for e in edges), width))
+        return out
+    if "sections_from" not in raw:
+        raise _err(src, "sections", "give [[sections]] (name, edges, width_m) or "
+                                    "sections_from = a prioritize study file")
+    return _blocks_of(src.parent / raw["sections_from"], src)
+
+
+def _blocks_of(path: Path, src) -> list:
+    """A section per distinct set of edges among a prioritize study's treatments (named by
+    the first treatment over it): its blocks and cross streets."""
+    raw = scn.read_toml(path, "prioritize study")
+    if "base" not in raw:
+        raise _err(src, "sections_from", f"{path} names no base scenario")
+    base = scn.load((path.parent / raw["base"]).resolve())
+    edges, _ = scenario_iri(base)
+    out, seen = [], set()
+    for t in raw.get("treatments", []):
+        if "edges" in t:
+            ids = tuple(str(e) for e in t["edges"])
+        elif "street" in t:
+            ids = tuple(edges.loc[edges["name"] == t["street"], "edge_id"])
+        else:
+            raise _err(src, "sections_from", f"{path}: treatment {t.get('name')!r} gives no "
+                                             f"edges or street")
+        if ids and frozenset(ids) not in seen:
+            seen.add(frozenset(ids))
+            out.append((str(t["name"]).split(",")[0], ids, None))
+    return out
+
+
+def _sections(specs, src, edges: pd.DataFrame, iri: pd.Series, rate: float) -> tuple:
+    table = edges.set_index("edge_id")
+    out, used = [], {}
+    for name, ids, width in specs:
+        where = f"section {name!r}"
+        unknown = [e for e in ids if e not in table.index]
+        if unknown:
+            raise _err(src, f"{where}.edges", f"edge id(s) not in the network: {unknown}")
+        again = [e for e in ids if e in used]
+        if again:
+            raise _err(src, f"{where}.edges", f"edge {again[0]!r} is already in section "
+                                              f"{used[again[0]]!r}; a section's edges are its own")
+        used.update({e: name for e in ids})
+        rows = table.loc[list(ids)]
+        lane_m = rows["length_m"] * rows["lanes"]
+        length = float(rows["length_m"].mean())
+        lanes = max(1, round(float(lane_m.sum()) / length))
+        iri0 = float((iri.loc[list(ids)] * lane_m).sum() / lane_m.sum())
+        sec = pg.Section(name, length, width or lanes * LANE_WIDTH_M, lanes, iri0, rate)
+        out.append(StudySection(sec, tuple(ids)))
+    names = [s.section.section_id for s in out]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise _err(src, "sections", f"names repeated: {dup}")
+    return tuple(out)
+
+
+def _budgets(raw, src, n: int) -> dict:
+    every = raw.get("budget_per_yr")
+    out = {} if every is None else {
+        t: _num(every, src, "budget_per_yr", low=0) for t in range(n)}
+    given = raw.get("budgets") or {}
+    if not isinstance(given, dict):
+        raise _err(src, "budgets", f"must be a table of year = amount, got {given!r}")
+    for key, amount in given.items():
+        try:
+            year = int(key)
+        except ValueError:
+            year = None
+        if year is None or not 0 <= year < n:
+            raise _err(src, f"budgets.{key}", f"year {key!r} is outside the analysis period, "
+                                              f"years 0..{n - 1} (period_yr = {n})")
+        out[year] = _num(amount, src, f"budgets.{key}", low=0)
+    if not out:
+        raise _err(src, "budget_per_yr", "give budget_per_yr or [budgets] (year = amount)")
+    return out
+
+
+def _unit(raw, src) -> ruc.UnitCosts:
+    m = raw.get("money") or {}
+    bad = sorted(set(m) - MONEY_KEYS)
+    if bad:
+        raise _err(src, "money", f"unknown key(s) {bad}; known: {sorted(MONEY_KEYS)}")
+    unit = ruc.UnitCosts()
+    scale = _num(m.get("value_of_time_scale", 1.0), src, "money.value_of_time_scale", low=0)
+    fuel = _num(m.get("fuel_price_per_l", unit.fuel_price_per_l), src,
+                "money.fuel_price_per_l", low=0)
+    return scale_vot(dataclasses.replace(unit, currency=str(m.get("currency", unit.currency)),
+                                         fuel_price_per_l=fuel), scale)
+
+
+def scale_vot(unit: ruc.UnitCosts, factor: float) -> ruc.UnitCosts:
+    """``unit`` with every class's value of time × ``factor``."""
+    return dataclasses.replace(unit, **{
+        c: dataclasses.replace(unit.of(c), value_of_time_per_vehicle_h=factor
+                               * unit.of(c).value_of_time_per_vehicle_h) for c in ruc.CLASSES})
+
+
+def load(path, set_values=()) -> ProgrammeStudy:
+    """Read and check a study file (``set_values``: (dotted key, value) pairs of the study
+    file, e.g. ("period_yr", 5) or ("set.sumo.end_s", 600)); nothing runs."""
+    src = Path(path)
+    raw = scn.read_toml(src, "programme study")
+    for key, value in set_values:
+        scn._apply_set(raw, key, value, src)
+    bad = sorted(set(raw) - KEYS)
+    if bad:
+        raise _err(src, "", f"unknown key(s) {bad}; a programme study has {sorted(KEYS)}")
+    if "base" not in raw:
+        raise _err(src, "base", "needs base = the scenario of today's network")
+    base = (src.parent / raw["base"]).resolve()
+    from ..scenario.sweep import _flatten
+    base_set = tuple(_flatten(raw.get("set") or {}))
+    s = scn.load(base, base_set)
+    edges, iri = scenario_iri(s)
+    n = _int(raw.get("period_yr", 10), src, "period_yr", 1)
+    det = raw.get("deterioration") or {}
+    rate = _num(det.get("rate_per_yr", FLEXIBLE_RATE_PER_YR), src,
+                "deterioration.rate_per_yr", low=0)
+    rate_source = ("given in the study file" if "rate_per_yr" in det else
+                   "LTPP flexible-pavement fit, m0 (docs/deterioration.md)")
+    sections = _sections(_section_specs(raw, src), src, edges, iri, rate)
+    checks = raw.get("check_years", [0, n // 2])
+    if not isinstance(checks, list) or len(checks) < 2 or any(
+            isinstance(y, bool) or not isinstance(y, int) or not 0 <= y < n for y in checks):
+        raise _err(src, "check_years", f"needs at least two years within 0..{n - 1}, got "
+                                       f"{checks!r}")
+    target = raw.get("max_poor_share")
+    if target is not None:
+        target = _num(target, src, "max_poor_share", low=0, high=1)
+    try:
+        levels = ruc.check_levels(raw.get("levels", cr.DEFAULT_LEVELS))
+        seeds = cr._check_seeds(raw.get("seeds", [1, 2]))
+    except ValueError as exc:
+        raise _err(src, "levels/seeds", str(exc)) from None
+    names = {x.section.section_id for x in sections}
+    conflicts = tuple(tuple(p) for p in raw.get("conflicts", []))
+    for p in conflicts:
+        if len(p) != 2 or not set(p) <= names:
+            raise _err(src, "conflicts", f"{list(p)!r} must be two section names of "
+                                         f"{sorted(names)}")
+    return ProgrammeStudy(
+        str(raw.get("name", src.stem)), src, base, base_set, seeds, levels, sections,
+        _treatments(raw, src), n,
+        _num(raw.get("discount_rate", 0.06), src, "discount_rate", low=-0.5, strict=True,
+             high=0.5),
+        _num(raw.get("traffic_growth_per_yr", 0.0), src, "traffic_growth_per_yr", low=-0.5,
+             strict=True, high=0.5),
+        _flag(raw.get("carry_over", True), src, "carry_over"), _budgets(raw, src, n), target,
+        _num(raw.get("min_bcr", 1.0), src, "min_bcr", low=0),
+        _int(raw.get("max_works", 1), src, "max_works", 1), tuple(sorted(set(checks))),
+        _num(raw.get("periods_per_year", 500.0), src, "periods_per_year", low=0, strict=True,
+             why="how many simulated periods a year has (500 for a peak hour on 2 x 250 days)"),
+        _num(raw.get("routine_cost_per_lane_km_yr", 0.0), src, "routine_cost_per_lane_km_yr",
+             low=0),
+        rate, rate_source, _unit(raw, src), {str(k): float(v) for k, v in iri.items()},
+        conflicts)
+
+
+# -- the programme -----------------------------------------------------------------------
+
+def programme_of(st: ProgrammeStudy, curves: ruc.Curves, unit: ruc.UnitCosts | None = None,
+                 discount_rate: float | None = None, cost_factor: float = 1.0) -> pg.Programme:
+    """The solver's programme; the sensitivity passes other money values here."""
+    unit = unit or st.unit
+    catalogue = tuple(dataclasses.replace(t, unit_cost_per_m2=t.unit_cost_per_m2 * cost_factor)
+                      for t in st.catalogue)
+    edges = {x.section.section_id: list(x.edges) for x in st.sections}
+    return pg.Programme(
+        tuple(x.section for x in st.sections), catalogue, st.period_yr,
+        st.discount_rate if discount_rate is None else discount_rate,
+        budget_by_yr=st.budget_by_yr, carry_over=st.carry_over,
+        traffic_growth_per_yr=st.traffic_growth_per_yr,
+        routine_cost_per_lane_km_yr=st.routine_cost_per_lane_km_yr,
+        max_poor_share=st.max_poor_share, conflicts=st.conflicts,
+        road_user_cost=_memo(ruc.programme_cost(curves, unit, edges, st.periods_per_year)),
+        max_works=st.max_works)
+
+
+def _memo(road_user_cost):
+    """``road_user_cost`` remembered by (section, IRI): the curves' cost doesn't depend on
+    the year (the programme applies traffic growth), and strategies share most IRI values,
+    so the appraisal would otherwise cost the same state thousands of times."""
+    seen = {}
+
+    def cached(section, year: int, iri_m_per_km: float) -> float:
+        key = (section.section_id, float(iri_m_per_km))
+        if key not in seen:
+            seen[key] = road_user_cost(section, year, iri_m_per_km)
+        return seen[key]
+
+    return cached
+
+
+def solve(st: ProgrammeStudy, programme: pg.Programme) -> pg.ProgrammeResult:
+    try:
+        return pg.solve(programme, min_bcr=st.min_bcr)
+    except pg.ProgrammeError as exc:
+        raise _err(st.source, "max_poor_share" if "target" in str(exc) else "programme",
+                   f"{exc} (max_poor_share = {st.max_poor_share!r}; raise the budgets or "
+                   f"relax the target)") from None
+
+
+def state_in_year(st: ProgrammeStudy, result: pg.ProgrammeResult, year: int) -> dict:
+    """The network's IRI in ``year`` under the programme (after that year's works): a
+    section's edges at the section's IRI, other edges grown from today's."""
+    grow = math.exp(st.rate_per_yr * year)
+    state = {e: round(min(v * grow, ruc.IRI_MAX_M_PER_KM), 4) for e, v in st.iri_today.items()}
+    for x, r in zip(st.sections, result.sections):
+        state.update({e: round(float(r.iri_by_yr[year]), 4) for e in x.edges})
+    return state
+
+
+def fixed_npv(programme: pg.Programme, chosen: dict) -> float:
+    """The NPV of given strategies ({section: Strategy}) under ``programme``'s money, the
+    treatments matched by name (so a cost change reaches them)."""
+    by_name = {t.name: t for t in programme.catalogue}
+    total = 0.0
+    for s in programme.sections:
+        works = tuple((y, by_name[t.name]) for y, t in chosen[s.section_id].works)
+        a = pg.appraise(programme, s, [pg.Strategy(s.section_id, works)])
+        total += float(a.npv[-1])
+    return total
+
+
+def within_budgets(programme: pg.Programme, chosen: dict) -> bool:
+    """Whether the given strategies' works fit ``programme``'s yearly budgets (with its
+    carry-over): a cost rise can make the chosen programme unaffordable."""
+    by_name = {t.name: t for t in programme.catalogue}
+    spend = [0.0] * programme.period_yr
+    for s in programme.sections:
+        for y, t in chosen[s.section_id].works:
+            spend[y] += s.cost_of(by_name[t.name])
+    carry = 0.0
+    for t, amount in enumerate(spend):
+        available = programme.budget_by_yr.get(t, 0.0) + carry
+        if amount > available * (1 + 1e-9) + 1e-6:
+            return False
+        carry = available - amount if programme.carry_over else 0.0
+    return True
+
+
+def sensitivity(st: ProgrammeStudy, curves: ruc.Curves,
+                base: pg.ProgrammeResult) -> pd.DataFrame:
+    """Value of time, discount rate and works costs ±20 %, re-solved from the same curves
+    (no new runs): the chosen programme's NPV, whether it still fits the budgets, the
+    optimum's NPV and which sections' strategies change."""
+    chosen = base.strategy_by_section
+    rows = []
+    for param in ("value_of_time", "discount_rate", "works_costs"):
+        for sign in (-1, 1):
+            f = 1.0 + sign * SENSITIVITY_STEP
+            kw = {"value_of_time": {"unit": scale_vot(st.unit, f)},
+                  "discount_rate": {"discount_rate": st.discount_rate * f},
+                  "works_costs": {"cost_factor": f}}[param]
+            p = programme_of(st, curves, **kw)
+            try:
+                new = pg.solve(p, min_bcr=st.min_bcr)
+                alt = new.strategy_by_section
+                changed = {k: alt[k].name for k in alt if alt[k].name != chosen[k].name}
+                opt = new.npv
+            except pg.ProgrammeError as exc:
+                changed, opt = {"(no feasible programme)": str(exc)}, math.nan
+            rows.append({"parameter": param, "change_percent": 100 * sign * SENSITIVITY_STEP,
+                         "npv_chosen_programme": fixed_npv(p, chosen),
+                         "chosen_within_budgets": within_budgets(p, chosen), "npv_optimal": opt,
+                         "optimum_changes": bool(changed),
+                         "new_strategies": "; ".join(f"{k}: {v}" for k, v in changed.items())})
+    return pd.DataFrame(rows)
+
+
+# -- running -----------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class StudyRun:
+    study: ProgrammeStudy
+    result: pg.ProgrammeResult
+    curves: ruc.Curves
+    checks: tuple
+    changes: pd.DataFrame
+    sensitivity: pd.DataFrame
+    runs: dict
+    out_dir: Path
+    files: tuple
+    wall_s: float
+
+
+def run(path, out=None, set_values=(), jobs=None) -> StudyRun:
+    """The whole study into ``out`` (default out/NAME); see the module docstring."""
+    t0 = time.perf_counter()
+    st = load(path, set_values)
+    out = Path(out) if out is not None else Path("out") / st.name
+    lv, curves = cr.run_levels(st.base, out / "levels", st.levels, st.seeds, st.base_set,
+                               jobs=jobs)
+    result = solve(st, programme_of(st, curves))
+    states = {"today": dict(st.iri_today),
+              **{f"year{y}": state_in_year(st, result, y) for y in st.check_years}}
+    sv, tables = cr.run_states(st.base, out / "states", states, st.seeds, st.base_set,
+                               jobs=jobs)
+    full = cr.full_states(st.base, states)
+    checks = cr.check(curves, tables, full, st.unit)
+    changes = cr.changes_table(checks, "today")
+    sens = sensitivity(st, curves, result)
+    runs = {"levels_ran": lv.ran, "levels_resumed": lv.skipped, "states_ran": sv.ran,
+            "states_resumed": sv.skipped}
+    from . import programme_report
+    partial = StudyRun(st, result, curves, checks, changes, sens, runs, out, (), 0.0)
+    files = programme_report.write_all(partial, time.perf_counter() - t0)
+    return dataclasses.replace(partial, files=files, wall_s=time.perf_counter() - t0)
+
+
+# -- atomic writes ------------------------------------------------------------------------
+
+def write_atomically(path: Path, write) -> Path:
+    """``write(tmp_path)`` then os.replace onto ``path``: a reader never sees half a file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+__all__ = ["FLEXIBLE_RATE_PER_YR", "LANE_WIDTH_M", "ProgrammeStudy", "ProgrammeStudyError",
+           "StudyRun", "StudySection", "fixed_npv", "load", "programme_of", "run", "scale_vot",
+           "sensitivity", "solve", "state_in_year", "within_budgets", "write_atomically"]
