@@ -11,10 +11,14 @@ import sys
 import threading
 from pathlib import Path
 
+from .errors import SumoMobilityError
+
 log = logging.getLogger("sumo_mobility")
 
 
-class UserError(Exception):
+
+
+class UserError(SumoMobilityError):
     """An error in the user's input, reported without a traceback."""
 
 
@@ -430,7 +434,7 @@ def main(argv=None) -> int:
                     ((signal.SIGTERM, _on_sigterm), (signal.SIGINT, _on_sigint))}
     try:
         return args.func(args)
-    except (UserError, ValueError, FileNotFoundError, RuntimeError) as exc:
+    except SumoMobilityError as exc:  # ours: the message names the file, key, value and fix
         print(f"sumo-mobility {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except BrokenPipeError:  # `… | head` closed our output: not an error of the user's
@@ -450,6 +454,10 @@ def main(argv=None) -> int:
         print(f"sumo-mobility {args.command}: terminated (SIGTERM); SUMO stopped, earlier "
               f"results left as they were", file=sys.stderr)
         return EXIT_SIGTERM
+    except Exception:  # a bug of ours, not the user's: the traceback is what we need
+        log.exception("sumo-mobility %s: internal error (please report it with this "
+                      "traceback)", args.command)
+        return EXIT_BUG
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)

@@ -33,8 +33,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..errors import SumoMobilityError
 
-class DeteriorationError(ValueError):
+
+class DeteriorationError(SumoMobilityError, ValueError):
     """Bad parameters, treatments or input data; the message names the field and value."""
 
 

@@ -39,6 +39,7 @@ import pandas as pd
 from scipy import sparse
 from scipy.optimize import Bounds, LinearConstraint, milp
 
+from ..errors import SumoMobilityError
 from . import economics as eco
 
 #: FHWA's IRI bands for pavement condition (23 CFR 490.313, the national performance
@@ -59,7 +60,7 @@ PLACEHOLDER_RUC_PER_VEH_KM_PER_IRI = 0.01
 DEFAULT_TIME_LIMIT_S = 60.0
 
 
-class ProgrammeError(ValueError):
+class ProgrammeError(SumoMobilityError, ValueError):
     """Bad programme input, or targets no programme can meet; the message names the entry."""
 
 

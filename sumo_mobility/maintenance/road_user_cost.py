@@ -39,6 +39,8 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 import pandas as pd
 
+from ..errors import SumoMobilityError
+
 #: the physical mode's vehicle classes (columns of energy_by_edge.csv)
 CLASSES = ("car", "light_truck", "bus", "heavy_truck")
 #: what a curve gives per edge and class, as energy_by_edge.csv names it
@@ -48,7 +50,7 @@ IRI_MIN_M_PER_KM, IRI_MAX_M_PER_KM = 0.0, 20.0
 COST_COLUMNS = ("time_cost", "fuel_cost", "repair_cost", "tyre_cost", "cost")
 
 
-class RoadUserCostError(ValueError):
+class RoadUserCostError(SumoMobilityError, ValueError):
     """Bad input to the road-user costs: the message names the value and the field."""
 
 

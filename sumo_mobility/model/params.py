@@ -1,7 +1,7 @@
 """Frozen parameter dataclasses of the driveline and the vehicle.
 
 Field names carry their units; docstrings give them in ``[ ]``.  Every class
-validates itself on construction and raises ``ValueError`` quoting the field
+validates itself on construction and raises :class:`ParamsError` (a ``ValueError``) quoting the field
 and the value, so a bad preset or scenario fails where it is written.
 """
 
@@ -10,15 +10,21 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, field, fields, replace
 
+from ..errors import SumoMobilityError
+
 #: Mobility readings of eq. 12-13 (see :mod:`sumo_mobility.model.mobility`).
 READINGS = ("paper", "settling47", "distance", "distance_drag")
+
+
+class ParamsError(SumoMobilityError, ValueError):
+    """A parameter set that can't be used; the message quotes the field and the value."""
 
 
 def _check_positive(obj, *names: str) -> None:
     for name in names:
         value = getattr(obj, name)
         if not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-            raise ValueError(
+            raise ParamsError(
                 f"{type(obj).__name__}.{name} must be a finite number > 0, got {value!r}"
             )
 
@@ -117,10 +123,10 @@ class VehicleParams:
         _check_positive(self, *(f.name for f in fields(self)))
         for name, (lo, hi) in self.BOUNDS.items():
             if not lo <= getattr(self, name) <= hi:
-                raise ValueError(f"VehicleParams.{name}={getattr(self, name)!r} is outside the "
+                raise ParamsError(f"VehicleParams.{name}={getattr(self, name)!r} is outside the "
                                  f"physical range {lo:g}..{hi:g}")
         if self.driving_wheels_beta > self.wheels_alpha:
-            raise ValueError(
+            raise ParamsError(
                 f"VehicleParams.driving_wheels_beta={self.driving_wheels_beta!r} exceeds "
                 f"wheels_alpha={self.wheels_alpha!r}"
             )
@@ -151,7 +157,7 @@ class ModelParams:
 
     def __post_init__(self):
         if self.reading not in READINGS:
-            raise ValueError(f"ModelParams.reading must be one of {READINGS}, got {self.reading!r}")
+            raise ParamsError(f"ModelParams.reading must be one of {READINGS}, got {self.reading!r}")
 
     @property
     def wheel_gain(self) -> float:
@@ -183,7 +189,7 @@ class ModelParams:
             parts[name] = klass(**{k: float(values.pop(k)) for k in list(values) if k in names})
         reading = values.pop("reading", "paper")
         if values:
-            raise ValueError(f"unknown model parameter(s): {sorted(values)}")
+            raise ParamsError(f"unknown model parameter(s): {sorted(values)}")
         return cls(reading=reading, **parts)
 
     def with_values(self, **values) -> "ModelParams":
@@ -191,7 +197,7 @@ class ModelParams:
         flat = self.flat()
         unknown = sorted(set(values) - set(flat))
         if unknown:
-            raise ValueError(f"unknown model parameter(s): {unknown}")
+            raise ParamsError(f"unknown model parameter(s): {unknown}")
         flat.update(values)
         return ModelParams.from_flat(flat)
 
@@ -201,7 +207,7 @@ def engine_for_static_gain(governor: GovernorParams, transmission: TransmissionP
                            lag_s: float) -> EngineParams:
     """The engine whose Ke makes the whole chain's static gain equal ``static_gain`` [N/N]."""
     if static_gain <= 0 or lag_s <= 0:
-        raise ValueError(f"static_gain and lag_s must be > 0, got {static_gain!r}, {lag_s!r}")
+        raise ParamsError(f"static_gain and lag_s must be > 0, got {static_gain!r}, {lag_s!r}")
     ke = (governor.static_gain_mm_per_N / transmission.tau_n_rpm_s_per_rad
           * transmission.tau_r_ratio * vehicle.wheel_radius_m / vehicle.driving_wheels_beta
           / static_gain)
@@ -212,14 +218,14 @@ def _check_fraction(obj, *names: str) -> None:
     for name in names:
         value = getattr(obj, name)
         if not isinstance(value, (int, float)) or not math.isfinite(value) or not 0 < value <= 1:
-            raise ValueError(f"{type(obj).__name__}.{name} must be within (0, 1], got {value!r}")
+            raise ParamsError(f"{type(obj).__name__}.{name} must be within (0, 1], got {value!r}")
 
 
 def _check_non_negative(obj, *names: str) -> None:
     for name in names:
         value = getattr(obj, name)
         if not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
-            raise ValueError(
+            raise ParamsError(
                 f"{type(obj).__name__}.{name} must be a finite number >= 0, got {value!r}")
 
 
@@ -282,7 +288,7 @@ class RoadLoadParams:
 
     def __post_init__(self):
         if self.vehicle_class not in VEHICLE_CLASSES:
-            raise ValueError(f"RoadLoadParams.vehicle_class must be one of {VEHICLE_CLASSES}, "
+            raise ParamsError(f"RoadLoadParams.vehicle_class must be one of {VEHICLE_CLASSES}, "
                              f"got {self.vehicle_class!r}")
         _check_positive(self, "mass_kg", "cda_m2", "crr", "power_W", "air_density_kg_m3",
                         "tyre_friction", "arvmax_mm_s", "vrough_a0", "fuel_lhv_MJ_per_l")
@@ -292,7 +298,7 @@ class RoadLoadParams:
         v2 = self.crr_v2_per_iri_s2_m2
         if not (isinstance(v2, (int, float)) and math.isfinite(v2)) \
                 or self.crr_per_iri + v2 * self.TOP_SPEED_M_S ** 2 < 0:
-            raise ValueError(
+            raise ParamsError(
                 f"RoadLoadParams.crr_v2_per_iri_s2_m2={v2!r} makes the roughness part of Crr "
                 f"negative below {self.TOP_SPEED_M_S * 3.6:.0f} km/h (crr_per_iri="
                 f"{self.crr_per_iri!r}); raise it to at least "
@@ -300,7 +306,7 @@ class RoadLoadParams:
         for name, (lo, hi) in self.BOUNDS.items():
             value = getattr(self, name)
             if not lo <= value <= hi:
-                raise ValueError(f"RoadLoadParams.{name}={value!r} is outside the physical "
+                raise ParamsError(f"RoadLoadParams.{name}={value!r} is outside the physical "
                                  f"range {lo:g}..{hi:g}")
 
 
@@ -330,7 +336,7 @@ class PhysicalParams:
         _check_positive(self, "engine_lag_s", "wheel_radius_m", "driving_wheels_beta",
                         "reference_pedal_N")
         if self.reading != "roadload":
-            raise ValueError(f"PhysicalParams.reading must be 'roadload', got {self.reading!r}")
+            raise ParamsError(f"PhysicalParams.reading must be 'roadload', got {self.reading!r}")
 
     @property
     def adhesion_limit_N(self) -> float:
@@ -369,7 +375,7 @@ class PhysicalParams:
         """A copy with some flat parameters replaced (``mass_kg=1200``, ``cda_m2=0.7``)."""
         unknown = sorted(set(values) - set(self.flat()))
         if unknown:
-            raise ValueError(f"unknown physical-mode parameter(s): {unknown}; "
+            raise ParamsError(f"unknown physical-mode parameter(s): {unknown}; "
                              f"known: {sorted(self.flat())}")
         parts = {"governor": GovernorParams, "transmission": TransmissionParams,
                  "road": RoadLoadParams}
@@ -389,11 +395,11 @@ class PhysicalParams:
 
 def _number(klass, name: str, value) -> float:
     if isinstance(value, bool):
-        raise ValueError(f"{klass.__name__}.{name} must be a number, got {value!r}")
+        raise ParamsError(f"{klass.__name__}.{name} must be a number, got {value!r}")
     try:
         return float(value)
     except (TypeError, ValueError):
-        raise ValueError(f"{klass.__name__}.{name} must be a number, got {value!r}") from None
+        raise ParamsError(f"{klass.__name__}.{name} must be a number, got {value!r}") from None
 
 
 __all__ = ["READINGS", "VEHICLE_CLASSES", "GovernorParams", "EngineParams",

@@ -13,6 +13,12 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..errors import SumoMobilityError
+
+
+class PaperTableError(SumoMobilityError, ValueError):
+    """A paper table that can't be read; the message names the file and the column."""
+
 ENV_VAR = "SUMO_MOBILITY_PAPER_DIR"
 FILES = ("table1.csv", "table2.csv", "diagonal_table_vs_text.csv")
 
@@ -46,10 +52,10 @@ class PaperTables:
 def _require(df: pd.DataFrame, path: Path, columns: list[str]) -> None:
     missing = [c for c in columns if c not in df.columns]
     if missing:
-        raise ValueError(f"{path}: missing column(s) {missing}")
+        raise PaperTableError(f"{path}: missing column(s) {missing}")
     for c in columns:
         if df[c].isna().any():
-            raise ValueError(f"{path}: column {c!r} has empty values in rows "
+            raise PaperTableError(f"{path}: column {c!r} has empty values in rows "
                              f"{df.index[df[c].isna()].tolist()}")
 
 

@@ -19,6 +19,7 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
+from ..errors import SumoMobilityError
 from ..model import presets
 from ..model.params import ModelParams
 from . import sumocfg
@@ -34,7 +35,7 @@ STEP_RANGE_S = (0.001, 10.0)
 BYTES_PER_VEHICLE = 64 * 1024
 
 
-class ScenarioError(ValueError):
+class ScenarioError(SumoMobilityError, ValueError):
     """A scenario that can't be run; the message names the file, the key and the value."""
 
 

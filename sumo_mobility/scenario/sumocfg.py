@@ -24,6 +24,8 @@ from pathlib import Path
 
 #: Output file options of SUMO 1.28 (type FILE in ``sumo --save-template``'s output, report
 #: and routing sections; inputs such as ``fcd-output.filter-edges.input-file`` excluded).
+from ..errors import SumoMobilityError
+
 OUTPUT_OPTIONS = (
     "netstate-dump", "emission-output", "battery-output", "elechybrid-output",
     "chargingstations-output", "overheadwiresegments-output", "substations-output",
@@ -58,7 +60,7 @@ OUTPUT_ELEMENTS = {
 INPUT_ATTRIBUTES = ("file", "href")
 
 
-class ConfigError(ValueError):
+class ConfigError(SumoMobilityError, ValueError):
     """A configuration or additional file that can't be read; the message names it."""
 
 

@@ -28,6 +28,8 @@ import uuid
 from datetime import datetime
 from pathlib import Path
 
+from ..errors import SumoMobilityError
+
 try:
     import fcntl
 except ImportError:  # not POSIX: take-overs of stale locks are not serialised
@@ -47,7 +49,7 @@ ATTEMPTS = 5
 _HELD: set = set()
 
 
-class LockError(RuntimeError):
+class LockError(SumoMobilityError, RuntimeError):
     """The lock is held, or its place can't be written."""
 
 

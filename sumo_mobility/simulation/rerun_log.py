@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import SumoMobilityError
 from ..scenario.rerun_options import (  # noqa: F401  (re-exported: the options live with the scenario)
     MODES,
     ON_UNREACHABLE,
@@ -57,7 +58,7 @@ SPEED_SCALE_M_S = 20.0  # vehicles: dark blue at rest to bright yellow at this s
 FLIP_Y = np.array([1.0, -1.0])
 
 
-class RerunError(RuntimeError):
+class RerunError(SumoMobilityError, RuntimeError):
     """Rerun could not take the run's recording: the message names the address and the fix."""
 
 

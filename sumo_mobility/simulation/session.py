@@ -36,6 +36,7 @@ import numpy as np
 import pandas as pd
 
 from .. import network
+from ..errors import SumoMobilityError
 from ..model import roadload as rl
 from ..model import vehicle_classes
 from ..model.driver import chain_steady_state, driver_pedal, feedforward_gain
@@ -69,7 +70,7 @@ HELD_TOLERANCE_M_S = 1e-6
 SPEED_FACTOR_TOLERANCE = 1e-9
 
 
-class SimulationError(RuntimeError):
+class SimulationError(SumoMobilityError, RuntimeError):
     """SUMO failed or refused the scenario; the message says what SUMO said."""
 
 

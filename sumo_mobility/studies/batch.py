@@ -49,6 +49,7 @@ from pathlib import Path, PurePosixPath
 
 import pandas as pd
 
+from ..errors import SumoMobilityError
 from ..scenario import closure, provenance
 from ..scenario import sweep as swp
 from ..scenario.scenario_file import ScenarioError
@@ -65,7 +66,7 @@ SUMMARY_COLUMNS = ("count", "length_m", "iri_mean_m_per_km", "mean_s", "median_s
                    "p95_s", "mean_speed_m_s")
 
 
-class BatchError(RuntimeError):
+class BatchError(SumoMobilityError, RuntimeError):
     """A batch that can't start (its output folder, its scheduler)."""
 
 

@@ -515,7 +515,7 @@ def choose(values, costs, budget: float, conflicts=()) -> list[int]:
                     best, best_v = list(combo), v
         return sorted(best)
     if bad:
-        raise ValueError(f"{len(cand)} candidates with overlapping edges: the exact search "
+        raise ScenarioError(f"{len(cand)} candidates with overlapping edges: the exact search "
                          "handles up to 20; make the overlapping treatments one")
     unit = budget / 10_000
     w = [int(math.ceil(costs[i] / unit - 1e-9)) for i in cand]

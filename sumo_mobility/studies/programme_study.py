@@ -32,6 +32,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..errors import SumoMobilityError
 from ..maintenance import programme as pg
 from ..maintenance import road_user_cost as ruc
 from ..scenario import scenario_file as scn
@@ -56,7 +57,7 @@ SECTION_KEYS = {"name", "edges", "width_m"}
 MONEY_KEYS = {"currency", "value_of_time_scale", "fuel_price_per_l"}
 
 
-class ProgrammeStudyError(ValueError):
+class ProgrammeStudyError(SumoMobilityError, ValueError):
     """A programme study that can't run; the message names the file, the entry and the value."""
 
 
