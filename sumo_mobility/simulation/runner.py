@@ -31,7 +31,7 @@ def run(scenario, out=None, *, set_values=(), plain: bool = False, progress: boo
     ``result.travel_times`` and ``result.corridor_summary`` are pandas DataFrames; the
     same tables are written as CSV to ``out`` (default ``out/<scenario name>``).
     """
-    from . import session as simulation
+    from .run_folder import run as run_scenario
     s = resolve(scenario, set_values, plain)
-    return simulation.run(s, Path(out) if out is not None else default_out_dir(s),
+    return run_scenario(s, Path(out) if out is not None else default_out_dir(s),
                           progress=progress)

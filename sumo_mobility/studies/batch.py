@@ -485,7 +485,7 @@ def run_batch(sweep, out=None, *, jobs: int | None = None, scheduler: str | None
 
 def _check_free_space(root: Path) -> None:
     """The batch folder must have room for a run's outputs before any starts."""
-    from ..simulation.session import min_free_bytes  # the single run's rule, and its override
+    from ..simulation import min_free_bytes  # the single run's rule, and its override
     need = min_free_bytes()
     free = shutil.disk_usage(root).free
     if free < need:

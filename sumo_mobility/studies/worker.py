@@ -78,7 +78,7 @@ def run_spec(spec: dict, out: Path, spawned_at: float) -> dict:
     s = rs.scenario()
     before_run = time.time()
     r = simulation.run(s, out, force=True)  # the batch owns this folder and its files
-    st = r.stats
+    st = r.stats.as_dict()
     return {"run_id": rs.run_id, "status": "ok", "pid": os.getpid(),
             "started_at": spawned_at, "finished_at": time.time(),
             # imports and reading the scenario, then SUMO loading the network and demand

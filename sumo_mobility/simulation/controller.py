@@ -1,0 +1,579 @@
+"""The controller's step, stage by stage, as the paper's block diagram draws it.
+
+After SUMO has moved the vehicles, :meth:`Controller.step` runs:
+
+1. **arrivals and departures**: arrivals leave the fleet arrays (their corridor exits dated
+   within the step), departures join them (type, route, lane position);
+2. **SUMO's speeds**: one ``vehicle.getSpeed`` per running vehicle; the odometers advance
+   by SUMO's own position update;
+3. **the IRI under each vehicle**: the edge each vehicle is on (known from its route and
+   odometer; ``getRouteIndex`` is read only for vehicles past the end of their edge), and
+   the edge's IRI by array lookup;
+4. **the pedal**: where SUMO drove slower than commanded (a leader, a light, a junction),
+   the model's speed and acceleration first take SUMO's values (``stepper.correct_speed``,
+   so nothing winds up); then the driver presses toward the speed SUMO would choose, or the
+   type's constant pedal holds;
+5. **the batched model step**: one exact step of every vehicle at once
+   (``stepper.step``; the physical mode's road load for its vehicles);
+6. **the commands**: the speed that makes SUMO's position update reproduce the model's
+   distance over the step (the paper's readings), or the speed factor of the edge's
+   roughness (the physical mode), sent only where it changed (both persist in SUMO).
+
+Each vehicle is driven by one of three: SUMO alone (vClasses without parameters), the
+paper's readings or the physical mode (SUMO's own choice, capped where roughness and
+physics say so).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..model import roadload as rl
+from ..model import vehicle_classes
+from ..model.driver import chain_steady_state, driver_pedal, feedforward_gain
+from ..model.mobility import ENGINE, N_STATES, POS, SPEED
+from ..model.params import VEHICLE_CLASSES
+from ..model.stepper import DiscreteBank, correct_speed, step
+from ..scenario import Scenario
+from . import corridors as corr
+from .errors import SimulationError
+from .fleet import PAPER, PHYSICAL, SUMO, Fleet
+from .net_arrays import NetArrays
+
+#: speedMode bits: 0 safe speed, 2 maximum deceleration, 3 right of way, 4 brake for red
+#: lights; speed limits are kept (bit 6 off).  SUMO's safe speed also bounds each step's
+#: gain by the vType's ``accel``: the model drives within the vehicle type's capability,
+#: which keeps SUMO's gap acceptance at junctions true to what the vehicle can do.
+SPEED_MODE = 0b0011101
+MODE_NAMES = ("sumo", "paper", "physical")  # by the fleet's mode codes
+#: the most a vehicle SUMO drives can gain in its last step, beyond its last speed (a
+#: generous acceleration) [m/s²]: further from the end than that, it arrived before it
+ARRIVAL_ACCEL_M_S2 = 5.0
+#: A command closer than this to the last one sent is not sent again [m/s].
+COMMAND_TOLERANCE_M_S = 1e-4
+#: SUMO's speed further than this from the command means SUMO held the vehicle [m/s].
+HELD_TOLERANCE_M_S = 1e-6
+#: A speed factor closer than this to the vehicle's current one is not sent [-].
+SPEED_FACTOR_TOLERANCE = 1e-9
+#: A vehicle departing further than this into its lane did not start at the corridor's
+#: very start: its traversal is flagged ``departed_inside`` [m].
+INSIDE_TOLERANCE_M = 1e-6
+#: the driver-pedal mode's pedal levels are every newton from 0 to pedal.max_N [N]
+DRIVER_PEDAL_STEP_N = 1.0
+
+
+class Controller:
+    """The per-step work of one run, holding the fleet and the precomputed tables."""
+
+    def __init__(self, s: Scenario, lib, net: NetArrays, comp: list, log_: corr.TraversalLog):
+        self.s, self.lib, self.net, self.corridors, self.trav = s, lib, net, comp, log_
+        self.dt = s.step_length_s
+        self.fleet = Fleet()
+        self.routes: dict[str, np.ndarray] = {}
+        self.route_corridors: dict[str, list] = {}
+        self.types: dict[str, str] = {}
+        self.type_info: dict[str, tuple] = {}
+        specs = [s.vehicle] + [spec for _, spec in s.vehicle_types]
+        self.models = list(dict.fromkeys(sp.model() for sp in specs if not sp.physical))
+        self.phys_models: list = []
+        self.road: rl.RoadArrays | None = None
+        if s.pedal_mode == "driver":
+            levels = np.arange(0.0, s.pedal_max_N + DRIVER_PEDAL_STEP_N, DRIVER_PEDAL_STEP_N)
+        else:
+            levels = np.array([s.pedal_force_N] + [f for _, f in s.pedal_types])
+        self.bank = DiscreteBank.build(self.models, net.iri, levels, self.dt) \
+            if s.controller and self.models else None
+        if self.bank is not None:
+            net.iri_level[:] = self.bank.iri_index(net.iri)
+        self.ff = np.array([feedforward_gain(p) for p in self.models])
+        # Ft = (Rw/β)·τr/τn · engine speed: the chain's output row, per model
+        self.ft_gain = np.array([p.wheel_gain * p.transmission.tau_r_ratio
+                                 / p.transmission.tau_n_rpm_s_per_rad for p in self.models])
+        n_edges, n_cls = len(net.length), len(VEHICLE_CLASSES)
+        #: per edge and physical class: vehicle-m, vehicle-s, wheel energy [J], its roughness
+        #: part [J], fuel [l]
+        self.energy = {k: np.zeros((n_edges, n_cls))
+                       for k in ("distance_m", "time_s", "wheel_J", "roughness_J", "fuel_l")}
+        self.driven_by = dict.fromkeys(MODE_NAMES, 0)  # departures by who drives them
+        self.record = False  # keep this step's commands for the observers
+        self.sent: list[tuple[str, str, float]] = []  # (kind, vehicle, value) this step
+        self.ballistic = False
+        self.logger = None
+
+    def declared_models(self) -> list:
+        """The models the scenario names (physical ones as their class defaults)."""
+        specs = [self.s.vehicle] + [spec for _, spec in self.s.vehicle_types]
+        return self.models + list(dict.fromkeys(sp.model(sp.vehicle_class) for sp in specs
+                                                if sp.physical))
+
+    # -- the step ------------------------------------------------------------------------
+    def step(self, t_state: float, arrived, teleported, departed) -> int:
+        """The controller's step after SUMO's; returns the number of commands sent.
+
+        t_state : the time of the state SUMO shows, that of the step just done [s]
+        arrived, teleported, departed : SUMO's vehicle ids of this step
+        """
+        dt = self.dt
+        if arrived:
+            self.arrivals(arrived, t_state - dt)
+        for vid in teleported:
+            self.trav.abandon(vid, "teleport")
+        f = self.fleet
+        n_old = len(f)
+        speeds = moved = np.empty(0)
+        if n_old:
+            odo0 = f.odo.copy()
+            speeds, moved = self.sumo_speeds()
+            self.track_edges(t_state - dt, odo0)
+        if departed:
+            self.departures(departed, t_state)
+        f = self.fleet
+        sent = 0
+        if self.s.controller and len(f):
+            # new vehicles are commanded in the step they appear, from their depart speed
+            n_new = len(f) - n_old
+            sent = self.control(np.concatenate([speeds, f.v_prev[n_old:]]),
+                                np.concatenate([moved, np.zeros(n_new)]))
+        f.v_prev[:n_old] = speeds
+        return sent
+
+    # -- 1. arrivals and departures ------------------------------------------------------
+    def vehicle_type(self, vtype: str) -> tuple:
+        """(mode, model index, pedal [N], maxSpeed [m/s], vClass) of a vType, worked out the
+        first time a vehicle of it departs.  A type's own constant pedal joins the bank of
+        exact discretisations here: the one place the bank is rebuilt."""
+        info = self.type_info.get(vtype)
+        if info is None:
+            mode, model = self._who_drives(vtype)
+            pedal = self._type_pedal(vtype)
+            if mode == PAPER:
+                index = self.models.index(model)
+                if self.s.pedal_mode == "constant":
+                    self._add_pedal_level(pedal)
+            elif mode == PHYSICAL:
+                index = self._add_physical_model(model)
+            else:
+                index = -1
+            VT = self.lib.vehicletype
+            info = (mode, index, pedal, VT.getMaxSpeed(vtype), VT.getVehicleClass(vtype))
+            self.type_info[vtype] = info
+        return info
+
+    def _type_pedal(self, vtype: str) -> float:
+        """The constant pedal of a vType: the scenario's, its vType param, else pedal.force_N."""
+        s = self.s
+        pedal = dict(s.pedal_types).get(vtype)
+        if pedal is not None:
+            return pedal
+        raw = self.lib.vehicletype.getParameter(vtype, "pedal_force_N")
+        try:
+            pedal = float(raw) if raw else s.pedal_force_N
+        except ValueError:
+            raise SimulationError(f"{s.source}: vType {vtype!r} (in its route or additional "
+                                  f"files): param pedal_force_N={raw!r} is not a number") \
+                from None
+        if not 0 <= pedal <= s.pedal_max_N:
+            raise SimulationError(f"{s.source}: vType {vtype!r}: param pedal_force_N={raw!r} "
+                                  f"is outside 0..{s.pedal_max_N:g} N (pedal.max_N)")
+        return pedal
+
+    def _add_pedal_level(self, pedal: float) -> None:
+        """A constant pedal the bank lacks joins its exact discretisations (bank rebuilt)."""
+        if not np.isclose(self.bank.pedal_levels, pedal).any():
+            self.bank = DiscreteBank.build(self.models, self.net.iri,
+                                           np.append(self.bank.pedal_levels, pedal), self.dt)
+
+    def _add_physical_model(self, model) -> int:
+        """The index of a physical model; a new one joins the per-model arrays (once)."""
+        if model not in self.phys_models:
+            self.phys_models.append(model)
+            self.road = rl.RoadArrays.of([p.road for p in self.phys_models])
+            self.phys_class = np.array([VEHICLE_CLASSES.index(p.road.vehicle_class)
+                                        for p in self.phys_models])
+            self.phys_gain = np.array([p.chain_static_gain for p in self.phys_models])
+        return self.phys_models.index(model)
+
+    def _who_drives(self, vtype: str) -> tuple[int, object]:
+        """(mode, model) of a vType by the vClass rule; an explicit misfit is an error."""
+        s, VT = self.s, self.lib.vehicletype
+        if not s.controller:
+            return SUMO, None
+        spec, explicit = s.spec_for_type(vtype)
+        vclass = VT.getVehicleClass(vtype)
+        extra = dict(s.vehicle_classes)
+        cls = spec.vehicle_class or extra.get(vclass) or vehicle_classes.class_of(vclass)
+        if cls == "sumo" and not explicit:
+            return SUMO, None
+        if not spec.physical:
+            if vclass in vehicle_classes.SUMO_ONLY_VCLASSES and not explicit \
+                    and vclass not in extra:
+                return SUMO, None
+            return PAPER, spec.model()
+        if cls in (None, "sumo"):
+            if explicit:
+                raise SimulationError(
+                    f"{s.source}: vehicle.types.{vtype}: vType {vtype!r} has vClass {vclass!r}, "
+                    f"which has no physical-mode parameters; name its class with preset = "
+                    f"'physical_car' (or physical_light_truck, physical_bus, "
+                    f"physical_heavy_truck), or map the vClass in [vehicle.classes]")
+            return SUMO, None
+        params = spec.model(cls)
+        own = self._vtype_params(vtype, params)
+        return PHYSICAL, params.with_values(**own) if own else params
+
+    def _vtype_params(self, vtype: str, params) -> dict:
+        """Physical-mode coefficients a vType carries as ``<param key=… value=…/>``."""
+        out = {}
+        get = self.lib.vehicletype.getParameter
+        for key in params.flat():
+            if key in ("reading", "vehicle_class"):
+                continue
+            raw = get(vtype, key)
+            if raw:
+                try:
+                    out[key] = float(raw)
+                except ValueError:
+                    raise SimulationError(f"{self.s.source}: vType {vtype!r} (in its route or "
+                                          f"additional files): param {key}={raw!r} is not a "
+                                          f"number") from None
+        try:
+            params.with_values(**out)
+        except ValueError as exc:
+            raise SimulationError(f"{self.s.source}: vType {vtype!r} (in its route or "
+                                  f"additional files): {exc}") from None
+        return out
+
+    def departures(self, ids, t_state: float) -> None:
+        """Departed vehicles join the fleet, each with its type, route and lane position."""
+        n = len(ids)
+        z = np.zeros((n, N_STATES))
+        cols = {k: np.zeros(n) for k in ("mode", "model", "pedal", "pedal_const", "v_prev",
+                                         "entry_odo", "end_odo", "v_max", "speed_factor",
+                                         "route_index", "edge", "sampled")}
+        for i, vid in enumerate(ids):
+            self._depart_one(i, vid, t_state, z, cols)
+        self.fleet.append(list(ids), z=z, v_sent=np.full(n, np.nan), odo=np.zeros(n),
+                          polling=np.zeros(n, bool), ft=np.zeros(n), sf_sent=np.full(n, np.nan),
+                          sf_edge=np.full(n, -1), **cols)
+
+    def _depart_one(self, i: int, vid: str, t_state: float, z: np.ndarray, cols: dict) -> None:
+        net, V = self.net, self.lib.vehicle
+        vtype = V.getTypeID(vid)
+        mode, model, pedal, vmax, vclass = self.vehicle_type(vtype)
+        route = V.getRoute(vid)
+        try:
+            ridx = np.array([net.index[e] for e in route])
+        except KeyError as exc:
+            raise SimulationError(f"vehicle {vid!r}: route edge {exc} not in the network") \
+                from None
+        ri = V.getRouteIndex(vid)
+        pos = V.getLanePosition(vid)
+        speed = V.getSpeed(vid)
+        self.routes[vid] = ridx
+        self.types[vid] = vtype
+        lane_len = net.lane_length.get(V.getLaneID(vid), net.length[ridx[ri]])
+        cols["mode"][i], cols["model"][i] = mode, model
+        self.driven_by[MODE_NAMES[mode]] += 1
+        cols["pedal_const"][i], cols["v_max"][i] = pedal, vmax
+        cols["pedal"][i] = pedal if mode == PAPER else np.nan
+        cols["v_prev"][i] = speed
+        cols["route_index"][i], cols["edge"][i] = ri, ridx[ri]
+        cols["entry_odo"][i], cols["end_odo"][i] = -pos, lane_len - pos
+        cols["speed_factor"][i] = V.getSpeedFactor(vid)
+        z[i, SPEED] = speed
+        if mode == PAPER and speed > 0:  # entering moving, the engine is already loaded
+            z[i, :3] = chain_steady_state(self.models[model], pedal)
+        self.route_corridors[vid] = self._corridors_of(vid, route, ri, pos, t_state, vtype,
+                                                       pedal if mode == PAPER else None, vclass)
+        if self.logger is not None:
+            cols["sampled"][i] = self.logger.wants_series(vid)
+        if mode == PAPER:
+            V.setSpeedMode(vid, SPEED_MODE)
+
+    def _corridors_of(self, vid, route, ri, pos, t_state, vtype, paper_pedal, vclass) -> list:
+        """(corridor, first and last route index) of each corridor the route runs; one it
+        departs on the first edge of counts from here, flagged unless it starts at the very
+        start of the edge."""
+        mine = []
+        for ci, c in enumerate(self.corridors):
+            k0 = corr.find_in_route(route, c.edges)
+            if k0 is None:
+                continue
+            mine.append((ci, k0, k0 + len(c.edges) - 1))
+            self.trav.route_runs(ci)
+            if ri == k0:
+                inside = pos > INSIDE_TOLERANCE_M
+                pedal = paper_pedal if paper_pedal is not None and self.s.pedal_mode \
+                    == "constant" else np.nan
+                self.trav.enter(vid, ci, t_state, 0.0 if inside else -pos, vtype, pedal,
+                                vclass=vclass, departed_inside=inside)
+        return mine
+
+    def arrivals(self, ids, t0: float) -> None:
+        """Arrived vehicles leave the fleet; a corridor they left the network on is exited."""
+        gone = set(ids)
+        f = self.fleet
+        rows = f.rows_of(gone)
+        mask = np.ones(len(f), bool)
+        mask[rows] = False
+        for i in rows:
+            self._exit_on_arrival(i, t0)
+        if self.logger is not None:
+            for i in rows[f.sampled[rows]]:
+                self.logger.flush_series(f.ids[i])
+        for vid in gone:
+            self.routes.pop(vid, None)
+            self.route_corridors.pop(vid, None)
+            self.types.pop(vid, None)
+            self.trav.abandon(vid)
+        self.fleet.keep(mask)
+
+    def _exit_on_arrival(self, i: int, t0: float) -> None:
+        """It left the network during the step: at the end of a corridor's last edge if that
+        was within a step's reach (an arrivalPos short of the end is an arrival off the
+        corridor); its last command dates the exit."""
+        f = self.fleet
+        vid = f.ids[i]
+        last = len(self.routes[vid]) - 1
+        for ci, _k0, k1 in self.route_corridors.get(vid, ()):
+            if k1 == last and f.route_index[i] == k1:
+                commanded = np.isfinite(f.v_sent[i])
+                v = f.v_sent[i] if commanded else f.v_prev[i]
+                left = f.end_odo[i] - f.odo[i]
+                reach = v * self.dt + (0.0 if commanded else
+                                       ARRIVAL_ACCEL_M_S2 * self.dt * self.dt)
+                if left > reach + 1e-6:
+                    continue
+                frac = left / (v * self.dt) if v > 0 else 1.0
+                self.trav.exit(vid, ci, t0 + min(max(frac, 0.0), 1.0) * self.dt, f.end_odo[i])
+
+    # -- 2. SUMO's speeds ----------------------------------------------------------------
+    def sumo_speeds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Each running vehicle's speed after SUMO's step [m/s] and the distance it moved
+        [m] (SUMO's own position update); the odometers advance by it."""
+        f = self.fleet
+        get = self.lib.vehicle.getSpeed
+        speeds = np.array([get(v) for v in f.ids], float)
+        moved = (0.5 * (speeds + f.v_prev) if self.ballistic else speeds) * self.dt
+        f.odo += moved
+        return speeds, moved
+
+    # -- 3. the edge, and the IRI, under each vehicle -------------------------------------
+    def track_edges(self, t0: float, odo0: np.ndarray) -> None:
+        """Move each vehicle past the end of its edge onto its next one (``getRouteIndex``
+        only for those), dating corridor entries and exits within the step."""
+        f = self.fleet
+        crossed = np.flatnonzero(~f.polling & (f.odo >= f.end_odo))
+        for i in crossed:
+            vid = self.fleet.ids[i]
+            for ci, _k0, k1 in self.route_corridors.get(vid, ()):
+                if f.route_index[i] == k1:
+                    self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i], f.odo[i]),
+                                   f.end_odo[i])
+        f.polling[crossed] = True
+        poll = np.flatnonzero(f.polling)
+        if poll.size:
+            get = self.lib.vehicle.getRouteIndex
+            for i in poll:
+                vid = f.ids[i]
+                r1 = get(vid)
+                if r1 != f.route_index[i] and r1 >= 0:
+                    self._route_advanced(i, vid, int(f.route_index[i]), r1, t0, odo0[i])
+
+    def _route_advanced(self, i: int, vid: str, r0: int, r1: int, t0: float, odo0: float) -> None:
+        """The front moved from route edge r0 onto r1 during the step ending now."""
+        f, net, V = self.fleet, self.net, self.lib.vehicle
+        pos = V.getLanePosition(vid)
+        lane_len = net.lane_length.get(V.getLaneID(vid))
+        route = self.routes[vid]
+        odo = f.odo[i]
+        entry = odo - pos
+        f.route_index[i], f.edge[i] = r1, route[r1]
+        f.entry_odo[i] = entry
+        f.end_odo[i] = entry + (lane_len if lane_len is not None else net.length[route[r1]])
+        f.polling[i] = False
+        for ci, k0, k1 in self.route_corridors.get(vid, ()):
+            if r0 < k0 <= r1:  # entered the corridor's first edge (maybe skipped past it)
+                back = net.length[route[k0:r1]].sum()
+                self.trav.enter(vid, ci, self._time_at(entry - back, t0, odo0, odo), entry - back,
+                                self.types[vid], f.pedal[i],
+                                vclass=self.type_info[self.types[vid]][4])
+            if r0 < k1 < r1:  # and its last edge too was passed within the step
+                end = entry - net.length[route[k1 + 1:r1]].sum()
+                self.trav.exit(vid, ci, self._time_at(end, t0, odo0, odo), end)
+
+    def _time_at(self, target: float, t0: float, odo0: float, odo1: float) -> float:
+        """When the odometer passed ``target`` in the step from t0 (SUMO moves linearly)."""
+        if odo1 - odo0 <= 1e-12:
+            return t0 + self.dt
+        frac = min(max((target - odo0) / (odo1 - odo0), 0.0), 1.0)
+        return t0 + frac * self.dt
+
+    def iri_under(self, rows) -> np.ndarray:
+        """The IRI under each vehicle of ``rows``: its edge's [m/km]."""
+        return self.net.iri[self.fleet.edge[rows]]
+
+    # -- 4.–6. pedal, model step, commands, by who drives ---------------------------------
+    def control(self, speeds: np.ndarray, moved: np.ndarray) -> int:
+        """Stages 4–6 over the fleet; returns the number of commands sent.
+
+        speeds : SUMO's speed of each vehicle after the step just done [m/s]
+        moved : the distance each moved in it [m] (0 for vehicles that just departed)
+        """
+        mode = self.fleet.mode
+        sent = 0
+        paper = mode == PAPER
+        if paper.any():
+            sent += self.paper_stage(slice(None) if paper.all() else np.flatnonzero(paper),
+                                     speeds)
+        physical = np.flatnonzero(mode == PHYSICAL)
+        if physical.size:
+            sent += self.physical_stage(physical, speeds, moved)
+        return sent
+
+    def paper_stage(self, rows, speeds: np.ndarray) -> int:
+        """The paper's readings: pedal → exact model step → the speed that drives its distance."""
+        f = self.fleet
+        z, v = f.z[rows], speeds[rows]
+        self.sync_with_sumo(rows, z, v)
+        odo = f.odo[rows]
+        z[:, POS] = odo
+        pedal, pidx = self.pedal(rows, z)
+        model = f.model[rows]
+        z_new = self.model_step(z, model, self.net.iri_level[f.edge[rows]], pidx, pedal)
+        f.z[rows] = z_new
+        f.pedal[rows] = pedal
+        f.ft[rows] = self.ft_gain[model] * z_new[:, ENGINE]
+        return self.send_speeds(rows, self.speed_command(z_new[:, POS] - odo, v))
+
+    def sync_with_sumo(self, rows, z: np.ndarray, v: np.ndarray) -> None:
+        """Where SUMO drove slower than commanded, the model takes SUMO's speed (no wind-up).
+
+        The model has no brake: SUMO's braking is the driver's, not a drivetrain state that
+        should persist once released, so only a non-negative acceleration is kept.
+        """
+        f = self.fleet
+        held = np.abs(v - f.v_sent[rows]) > HELD_TOLERANCE_M_S  # NaN (no command yet): False
+        if held.any():
+            correct_speed(z, held, v[held],
+                          np.maximum((v[held] - f.v_prev[rows][held]) / self.dt, 0.0))
+
+    def pedal(self, rows, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The pedal of each vehicle [N] and its index among the bank's levels: the driver's
+        toward the speed SUMO would choose, or the type's constant pedal."""
+        f, s, bank = self.fleet, self.s, self.bank
+        if s.pedal_mode == "driver":
+            edge, model = f.edge[rows], f.model[rows]
+            v_des = np.minimum(f.v_max[rows], f.speed_factor[rows] * self.net.speed[edge])
+            pedal = driver_pedal(v_des, z[:, SPEED], self.net.iri[edge], self.ff[model],
+                                 s.driver_gain_N_per_m_s, s.pedal_max_N)
+            pidx = bank.pedal_index(pedal)
+            return bank.pedal_levels[pidx], pidx
+        pedal = f.pedal[rows]
+        return pedal, bank.pedal_index(pedal)
+
+    def model_step(self, z, model, iri_level, pidx, pedal) -> np.ndarray:
+        """One exact step of every vehicle at once (``stepper.step``)."""
+        bank = self.bank
+        return step(bank, z, bank.index(model, iri_level, pidx), pedal)
+
+    def speed_command(self, dx: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """The speed [m/s] whose SUMO position update covers the model's distance ``dx``
+        [m] over the step (SUMO's ballistic update averages the old and new speed)."""
+        cmd = (2.0 * dx / self.dt - v) if self.ballistic else dx / self.dt
+        return np.maximum(cmd, 0.0)
+
+    def send_speeds(self, rows, cmd: np.ndarray) -> int:
+        """``setSpeed`` where the command changed (it persists in SUMO)."""
+        f = self.fleet
+        send = np.flatnonzero(~(np.abs(cmd - f.v_sent[rows]) <= COMMAND_TOLERANCE_M_S))
+        which = np.arange(len(f))[rows][send]
+        set_speed, ids = self.lib.vehicle.setSpeed, f.ids
+        for i, c in zip(which, cmd[send]):
+            set_speed(ids[i], c)
+        f.v_sent[which] = cmd[send]
+        if self.record:
+            self.sent += [("speed", ids[i], float(c)) for i, c in zip(which, cmd[send])]
+        return send.size
+
+    def physical_stage(self, rows: np.ndarray, speeds: np.ndarray, moved: np.ndarray) -> int:
+        """The physical mode: account the step SUMO made, then bound the next one.
+
+        The energy of the step just made comes from the road load; the pedal is the one
+        whose steady tractive force that is.  Then the driver's chosen speed follows the
+        roughness and grade of the edge (a speed factor, sent on entering an edge).
+        SUMO keeps everything else: acceleration, sigma, car-following, lane changes.
+        """
+        f = self.fleet
+        model, edge = f.model[rows], f.edge[rows]
+        road = self.road.take(model)
+        iri, grade = self.iri_under(rows), self.net.grade[edge]
+        force = self.book_energy(rows, road, speeds, moved, iri, grade)
+        f.ft[rows] = force
+        f.pedal[rows] = np.clip(force / self.phys_gain[model], 0.0, self.s.pedal_max_N)
+        return self.send_speed_factors(rows, road, edge, iri, grade)
+
+    def book_energy(self, rows, road, speeds, moved, iri, grade) -> np.ndarray:
+        """The road load of the step SUMO made, booked per edge and class; the mean
+        tractive force of the step [N]."""
+        f, ref = self.fleet, self.s.iri_reference_m_per_km
+        model, edge = f.model[rows], f.edge[rows]
+        v0, v1, dx = f.v_prev[rows], speeds[rows], moved[rows]
+        force, work, rough = rl.tractive_energy_J(road, v0, v1, dx, iri, grade, ref)
+        cls = self.phys_class[model]
+        acc = self.energy
+        np.add.at(acc["distance_m"], (edge, cls), dx)
+        np.add.at(acc["time_s"], (edge, cls), self.s.step_length_s)  # queued ones too
+        np.add.at(acc["wheel_J"], (edge, cls), work)
+        np.add.at(acc["roughness_J"], (edge, cls), rough)
+        np.add.at(acc["fuel_l"], (edge, cls), rl.fuel_l(road, work))
+        return force
+
+    def send_speed_factors(self, rows, road, edge, iri, grade) -> int:
+        """Send each vehicle entering an edge the speed factor of that edge's roughness.
+
+        The speed SUMO would choose there, min(vType maxSpeed, limit × speedFactor), is
+        kept as the driver's share of it on this roughness, and no higher than the speed
+        the vehicle's power can hold on this edge's roughness and grade.  Where neither
+        binds (a good road, a grade the engine takes) the vehicle's own factor stays.
+        """
+        f = self.fleet
+        new = f.sf_edge[rows] != edge
+        if not new.any():
+            return 0
+        r, e = rows[new], edge[new]
+        lane = self.net.speed[e]
+        sf0 = f.speed_factor[r]
+        v_base = np.minimum(f.v_max[r], lane * sf0)
+        mine = road.take(new)
+        ref = self.s.iri_reference_m_per_km
+        v_des = v_base * rl.desired_speed_factor(mine, iri[new], v_base, ref)
+        v_des = np.minimum(v_des, rl.top_speed_m_s(mine, iri[new], grade[new], ref))
+        sf = np.where(v_des < v_base, v_des / lane, sf0)
+        f.sf_edge[r] = e
+        now = np.where(np.isnan(f.sf_sent[r]), sf0, f.sf_sent[r])
+        send = np.flatnonzero(np.abs(sf - now) > SPEED_FACTOR_TOLERANCE)
+        set_factor, ids = self.lib.vehicle.setSpeedFactor, f.ids
+        for k in send:
+            set_factor(ids[r[k]], sf[k])
+        f.sf_sent[r[send]] = sf[send]
+        if self.record:
+            self.sent += [("speed_factor", ids[r[k]], float(sf[k])) for k in send]
+        return send.size
+
+    def energy_table(self) -> pd.DataFrame:
+        """Per edge and physical class: vehicle-km, vehicle-hours (the steps a vehicle of
+        the class spent on the edge, standing ones included), wheel energy, its roughness
+        part, fuel."""
+        acc = self.energy
+        e, c = np.nonzero((acc["distance_m"] > 0) | (acc["time_s"] > 0))
+        return pd.DataFrame({
+            "edge_id": self.net.edges["edge_id"].to_numpy()[e],
+            "vehicle_class": np.array(VEHICLE_CLASSES, dtype=object)[c],
+            "iri_m_per_km": self.net.iri[e], "grade": self.net.grade[e],
+            "vehicle_km": acc["distance_m"][e, c] / 1000.0,
+            "vehicle_h": acc["time_s"][e, c] / 3600.0,
+            "wheel_energy_MJ": acc["wheel_J"][e, c] / 1e6,
+            "roughness_energy_MJ": acc["roughness_J"][e, c] / 1e6,
+            "fuel_l": acc["fuel_l"][e, c]})
