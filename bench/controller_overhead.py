@@ -90,6 +90,7 @@ def _child_traci(session, warm: int, k: int) -> dict:
     from sumo_mobility import simulation
     from sumo_mobility.model.driver import driver_pedal, feedforward_gain
     from sumo_mobility.network import sumo_binary
+    from sumo_mobility.simulation.controller import SPEED_MODE
     if getattr(traci, "isLibsumo", lambda: False)() or os.environ.get("LIBSUMO_AS_TRACI"):
         raise SystemExit("traci is libsumo here (LIBSUMO_AS_TRACI): the baseline would be fake")
     os.sched_setaffinity(0, {0})
@@ -120,7 +121,7 @@ def _child_traci(session, warm: int, k: int) -> dict:
         cmd = np.maximum(new[:, 3] - state[:, 3], 0.0)
         for v, c, zz in zip(ids, cmd, new):
             if v not in z:
-                V.setSpeedMode(v, simulation.SPEED_MODE)
+                V.setSpeedMode(v, SPEED_MODE)
             V.setSpeed(v, float(c))
             z[v] = zz
         running += len(ids)

@@ -16,6 +16,7 @@ import pytest
 from conftest import REPO
 
 from sumo_mobility import cli, simulation
+from sumo_mobility.simulation import run_folder
 
 pytestmark = pytest.mark.faults
 
@@ -356,7 +357,7 @@ def test_a_run_killed_between_its_two_renames_is_recovered(tmp_path):
                      "--set", "sumo.end_s=200"]) == 0
     before = _results(out)
     os.rename(out, tmp_path / ".out.previous")  # as a kill -9 between the renames leaves it
-    simulation._recover(out)
+    run_folder._recover(out)
     assert _results(out) == before
     assert cli.main(["run", str(scen), "--out", str(out), "--no-progress", "--rerun", "off",
                      "--set", "sumo.end_s=300"]) == 0
