@@ -4,12 +4,18 @@ corridor travel-time distributions before and after)."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 
+from ..scenario import provenance
 from . import prioritize as pz
+
+if TYPE_CHECKING:  # the study's result type only: the study imports this module to write
+    from .prioritize_study import StudyResult
 
 COLUMNS = ["rank", "treatment", "chosen", "significant", "cost", "vehicle_hours_saved_per_year",
            "vehicle_hours_saved_ci_low", "vehicle_hours_saved_ci_high", "fuel_l_saved",
@@ -19,7 +25,6 @@ COLUMNS = ["rank", "treatment", "chosen", "significant", "cost", "vehicle_hours_
 def write(r, m1: pd.DataFrame, m2: pd.DataFrame) -> dict:
     import matplotlib
     matplotlib.use("Agg")
-    from .prioritize_study import write_summary
     d = r.out_dir / "report"
     d.mkdir(parents=True, exist_ok=True)
     files = {"ranking_csv": d / "ranking.csv", "ranking_md": d / "ranking.md"}
@@ -35,6 +40,21 @@ def write(r, m1: pd.DataFrame, m2: pd.DataFrame) -> dict:
         tt.unlink(missing_ok=True)  # no package: no "after" (nor one from an earlier study)
     return files
 
+
+
+def summary_json(r: StudyResult) -> dict:
+    pk = r.package.iloc[0].to_dict() if len(r.package) else {}
+    return {"study": r.study.name, "budget": r.study.budget, "currency": r.study.money.currency,
+            "chosen": r.chosen, "package": {k: pk.get(k) for k in (
+                "cost", "benefit", "benefit_per_year", "present_value", "bcr",
+                "vehicle_hours_saved_per_year")},
+            "sum_of_singles": r.sum_of_singles if r.chosen else {},
+            "failed_runs": r.failed_runs, "versions": provenance.versions()}
+
+
+def write_summary(r: StudyResult, path: Path) -> Path:
+    path.write_text(json.dumps(summary_json(r), indent=2, default=float) + "\n")
+    return path
 
 def _fmt(v, nd=0):
     return "–" if v is None or (isinstance(v, float) and not np.isfinite(v)) else f"{v:,.{nd}f}"

@@ -4,13 +4,11 @@ and the report.  The money and the choice are in :mod:`sumo_mobility.studies.pri
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
 
-from ..scenario import provenance
 from . import batch
 from . import prioritize as pz
 
@@ -78,18 +76,3 @@ def _run_study(st: pz.Study, out: Path, run: dict) -> StudyResult:
     from . import prioritize_report
     r.files = prioritize_report.write(r, m1, m2)
     return r
-
-
-def summary_json(r: StudyResult) -> dict:
-    pk = r.package.iloc[0].to_dict() if len(r.package) else {}
-    return {"study": r.study.name, "budget": r.study.budget, "currency": r.study.money.currency,
-            "chosen": r.chosen, "package": {k: pk.get(k) for k in (
-                "cost", "benefit", "benefit_per_year", "present_value", "bcr",
-                "vehicle_hours_saved_per_year")},
-            "sum_of_singles": r.sum_of_singles if r.chosen else {},
-            "failed_runs": r.failed_runs, "versions": provenance.versions()}
-
-
-def write_summary(r: StudyResult, path: Path) -> Path:
-    path.write_text(json.dumps(summary_json(r), indent=2, default=float) + "\n")
-    return path

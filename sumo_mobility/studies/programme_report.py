@@ -17,7 +17,10 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -26,7 +29,24 @@ from .. import network
 from ..maintenance import programme as pg
 from ..scenario import provenance
 from . import cost_runs as cr
-from .programme_study import StudyRun, write_atomically
+
+if TYPE_CHECKING:  # the study's result type only: the study imports this module to write
+    from .programme_study import StudyRun
+
+
+def write_atomically(path: Path, write) -> Path:
+    """``write(tmp_path)`` then os.replace onto ``path``: a reader never sees half a file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
 
 
 def _csv(path: Path, df: pd.DataFrame) -> Path:
