@@ -14,7 +14,7 @@ import numpy as np
 if TYPE_CHECKING:  # scipy.signal takes 0.7 s to import; a batch run never needs it
     from scipy import signal
 
-from .params import ModelParams
+from .params import ModelParams, PhysicalParams
 
 
 def governor_tf(p: ModelParams) -> signal.TransferFunction:
@@ -67,7 +67,7 @@ def static_gain(tf: signal.TransferFunction) -> float:
     return float(np.polyval(tf.num, 0.0) / np.polyval(tf.den, 0.0))
 
 
-def chain_state_space(p: ModelParams) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def chain_state_space(p: ModelParams | PhysicalParams) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(A, B, C) of the chain in physical states [rack mm, rack rate mm/s, engine rpm].
 
     The output row C gives Ft [N]; unlike ``tf2ss`` every state keeps its meaning,

@@ -1,14 +1,15 @@
 """Frozen parameter dataclasses of the driveline and the vehicle.
 
 Field names carry their units; docstrings give them in ``[ ]``.  Every class
-validates itself on construction and raises :class:`ParamsError` (a ``ValueError``) quoting the field
-and the value, so a bad preset or scenario fails where it is written.
+validates itself on construction and raises :class:`ParamsError` (a ``ValueError``) quoting
+the field and the value, so a bad preset or scenario fails where it is written.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field, fields, replace
+from typing import Any
 
 from ..errors import SumoMobilityError
 
@@ -182,7 +183,7 @@ class ModelParams:
     def from_flat(cls, values: dict) -> "ModelParams":
         """Inverse of :meth:`flat`; an unknown key is a ``ValueError`` naming it."""
         values = dict(values)
-        parts = {}
+        parts: dict[str, Any] = {}
         for name, klass in (("governor", GovernorParams), ("engine", EngineParams),
                             ("transmission", TransmissionParams), ("vehicle", VehicleParams)):
             names = {f.name for f in fields(klass)}
@@ -387,7 +388,7 @@ class PhysicalParams:
                 changes[name] = replace(getattr(self, name), **{
                     k: (v if k == "vehicle_class" else _number(klass, k, v))
                     for k, v in mine.items()})
-        top = {k: _number(PhysicalParams, k, v) for k, v in values.items()
+        top: dict[str, Any] = {k: _number(PhysicalParams, k, v) for k, v in values.items()
                if k in ("engine_lag_s", "wheel_radius_m", "driving_wheels_beta",
                         "reference_pedal_N")}
         return replace(self, **changes, **top)

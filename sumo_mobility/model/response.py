@@ -67,9 +67,8 @@ def event_times(models: Sequence[ModelParams], iri, force, *, mobility_only: boo
     n = len(models)
     iri = np.broadcast_to(np.asarray(iri, float), (n,))
     force = np.broadcast_to(np.asarray(force, float), (n,))
-    if settling is None:
-        settling = [p.reading in SETTLING_READINGS for p in models]
-    settling = np.asarray(settling, bool)
+    settle = np.asarray([p.reading in SETTLING_READINGS for p in models] if settling is None
+                        else settling, bool)
     vss = np.array([steady_speed_paper_m_s(p) for p in models])
     a, b = _systems(models, iri, force, mobility_only)
     phi, gam = discretize(a, b, grid_dt_s)
@@ -83,13 +82,13 @@ def event_times(models: Sequence[ModelParams], iri, force, *, mobility_only: boo
     n_steps = int(np.ceil(t_max_s / grid_dt_s))
     for k in range(n_steps):
         z_new = np.einsum("nij,nj->ni", phi, z) + gu
-        crossed = ~done & ~settling & (z_new[:, POS] >= distance_m)
+        crossed = ~done & ~settle & (z_new[:, POS] >= distance_m)
         for i in np.flatnonzero(crossed):
             out[i] = k * grid_dt_s + _refine(a[i], b[i], force[i], z[i], grid_dt_s,
                                              lambda s: s[POS] - distance_m)
         done |= crossed
         inside = np.abs(z_new[:, SPEED] - vss) <= band * vss
-        st = settling & ~done
+        st = settle & ~done
         outside = st & ~inside
         last_out[outside] = k + 1
         z_last_out[outside] = z_new[outside]
