@@ -20,28 +20,28 @@ from .params import ModelParams, PhysicalParams
 def governor_tf(p: ModelParams) -> signal.TransferFunction:
     """G1(s) = d / (s² + a·s + b): pedal force [N] → fuel-rack travel [mm] (eq. 2)."""
     g = p.governor
-    return _signal().TransferFunction([g.d_mm_per_N_s2], [1.0, g.a_per_s, g.b_per_s2])
+    return scipy_signal().TransferFunction([g.d_mm_per_N_s2], [1.0, g.a_per_s, g.b_per_s2])
 
 
 def engine_tf(p: ModelParams) -> signal.TransferFunction:
     """G2(s) = 1 / (τe·s + Ke): rack travel [mm] → engine speed [rpm] (eq. 5)."""
     e = p.engine
-    return _signal().TransferFunction([1.0], [e.tau_e_mm_s_per_rpm, e.ke_mm_per_rpm])
+    return scipy_signal().TransferFunction([1.0], [e.tau_e_mm_s_per_rpm, e.ke_mm_per_rpm])
 
 
 def gear_train_tf(p: ModelParams) -> signal.TransferFunction:
     """G3(s) = 1/τn: engine speed [rpm] → primary-shaft speed ω1 [rad/s] (eq. 6)."""
-    return _signal().TransferFunction([1.0 / p.transmission.tau_n_rpm_s_per_rad], [1.0])
+    return scipy_signal().TransferFunction([1.0 / p.transmission.tau_n_rpm_s_per_rad], [1.0])
 
 
 def differential_tf(p: ModelParams) -> signal.TransferFunction:
     """G4(s) = τr: ω1 → secondary-shaft speed ω2 [rad/s] (eq. 7-8)."""
-    return _signal().TransferFunction([p.transmission.tau_r_ratio], [1.0])
+    return scipy_signal().TransferFunction([p.transmission.tau_r_ratio], [1.0])
 
 
 def wheel_tf(p: ModelParams) -> signal.TransferFunction:
     """G5(s) = Rw/β: ω2 → tractive force Ft [N] (eq. 10)."""
-    return _signal().TransferFunction([p.wheel_gain], [1.0])
+    return scipy_signal().TransferFunction([p.wheel_gain], [1.0])
 
 
 def stages(p: ModelParams) -> dict[str, signal.TransferFunction]:
@@ -54,7 +54,7 @@ def series(*tfs: signal.TransferFunction) -> signal.TransferFunction:
     num, den = np.array([1.0]), np.array([1.0])
     for tf in tfs:
         num, den = np.polymul(num, tf.num), np.polymul(den, tf.den)
-    return _signal().TransferFunction(num, den)
+    return scipy_signal().TransferFunction(num, den)
 
 
 def chain_tf(p: ModelParams) -> signal.TransferFunction:
@@ -83,6 +83,6 @@ def chain_state_space(p: ModelParams | PhysicalParams) -> tuple[np.ndarray, np.n
     return a, b, c
 
 
-def _signal():
+def scipy_signal():
     from scipy import signal
     return signal

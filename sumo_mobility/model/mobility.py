@@ -34,7 +34,7 @@ import numpy as np
 if TYPE_CHECKING:  # scipy.signal takes 0.7 s to import; a batch run never needs it
     from scipy import signal
 
-from .driveline import chain_state_space
+from .driveline import chain_state_space, scipy_signal
 from .params import ModelParams
 
 STATES = ("rack_mm", "rack_rate_mm_s", "engine_rpm", "position_m", "speed_m_s", "accel_m_s2")
@@ -60,7 +60,7 @@ def steady_speed_paper_m_s(p: ModelParams) -> float:
 def mobility_tf(p: ModelParams, iri: float, ft_N: float) -> signal.TransferFunction:
     """G_mob(s) = V(s)/Ft(s) of eq. 12-13 at a given IRI [m/km] and tractive force [N]."""
     v = p.vehicle
-    return _signal().TransferFunction([v.wheels_alpha / v.mass_kg],
+    return scipy_signal().TransferFunction([v.wheels_alpha / v.mass_kg],
                                    [1.0, float(iri), float(drag_rate(p, ft_N))])
 
 
@@ -115,8 +115,3 @@ def mobility_only_system(p: ModelParams, iri: float, ft_N: float) -> tuple[np.nd
     k = p.vehicle.wheels_alpha / p.vehicle.mass_kg
     b[ACCEL if p.reading in ("paper", "settling47") else SPEED] = k
     return a, b
-
-
-def _signal():
-    from scipy import signal
-    return signal

@@ -28,6 +28,10 @@ from .params import ModelParams
 from .stepper import discretize
 
 DISTANCE_M = 1000.0
+#: A settling cell is decided only after this many grid steps more inside the band than it
+#: took to enter it: a response that only grazes the band early on (an overshoot on its way
+#: in) is not taken for settled [-].
+SETTLE_CONFIRM_STEPS = 40
 SETTLING_BAND = 0.02
 GRID_DT_S = 0.5
 T_MAX_S = 5000.0
@@ -93,8 +97,9 @@ def event_times(models: Sequence[ModelParams], iri, force, *, mobility_only: boo
         last_out[outside] = k + 1
         z_last_out[outside] = z_new[outside]
         entered[st & inside & (entered < 0)] = k + 1
-        # A settling cell is decided once it has stayed inside for as long again as it took.
-        decided = st & inside & (entered > 0) & (k + 1 >= 2 * last_out + 40)
+        # A settling cell is decided once it has stayed inside for as long again as it took
+        # (and SETTLE_CONFIRM_STEPS more).
+        decided = st & inside & (entered > 0) & (k + 1 >= 2 * last_out + SETTLE_CONFIRM_STEPS)
         for i in np.flatnonzero(decided):
             out[i] = last_out[i] * grid_dt_s + _refine(
                 a[i], b[i], force[i], z_last_out[i], grid_dt_s,

@@ -12,6 +12,12 @@ import pandas as pd
 from .edges import NetworkError, edge_table, load_net, parse_iri
 
 DEFAULT_MATCH_DISTANCE_M = 15.0
+#: points matched per block of the point-by-segment distance matrix: bounds its memory to
+#: this many rows whatever the survey's size [-]
+MATCH_BLOCK_POINTS = 512
+#: a gap between consecutive survey points longer than this is a break in the survey, not
+#: road the points stand for [m]
+SURVEY_BREAK_M = 50.0
 
 @dataclass(frozen=True)
 class MatchReport:
@@ -45,18 +51,18 @@ def _nearest_segments(xy, a, b, heading=None, seg_heading=None, max_angle_deg=60
     best = np.full(len(xy), -1)
     best_dist = np.full(len(xy), np.inf)
     cos_max = math.cos(math.radians(max_angle_deg))
-    for lo in range(0, len(xy), 512):
-        p = xy[lo:lo + 512, None, :]
+    for lo in range(0, len(xy), MATCH_BLOCK_POINTS):
+        p = xy[lo:lo + MATCH_BLOCK_POINTS, None, :]
         t = np.clip(((p - a) * d).sum(-1) / len2, 0.0, 1.0)
         dist = np.hypot(*(a + t[..., None] * d - p).transpose(2, 0, 1))
         if heading is not None:
-            h = heading[lo:lo + 512]
+            h = heading[lo:lo + MATCH_BLOCK_POINTS]
             agree = (h[:, None, :] * seg_heading[None]).sum(-1) >= cos_max
             # points without a heading (NaN) may take any direction
             dist = np.where(agree | np.isnan(h[:, :1]), dist, np.inf)
         j = dist.argmin(1)
-        best[lo:lo + 512] = j
-        best_dist[lo:lo + 512] = dist[np.arange(len(j)), j]
+        best[lo:lo + MATCH_BLOCK_POINTS] = j
+        best_dist[lo:lo + MATCH_BLOCK_POINTS] = dist[np.arange(len(j)), j]
     return best, best_dist
 
 
@@ -75,8 +81,9 @@ def _point_weights_and_heading(points: pd.DataFrame, xy: np.ndarray):
             continue
         step = np.diff(p, axis=0)
         gap = np.hypot(step[:, 0], step[:, 1])
-        # each point stands for half the gap on either side, gaps over 50 m are survey breaks
-        g = np.where(gap <= 50.0, gap, 0.0)
+        # each point stands for half the gap on either side, gaps longer than
+        # SURVEY_BREAK_M are breaks in the survey
+        g = np.where(gap <= SURVEY_BREAK_M, gap, 0.0)
         weight[idx] = np.concatenate([[0], g / 2]) + np.concatenate([g / 2, [0]])
         fwd = np.vstack([step, step[-1:]])
         norm = np.hypot(fwd[:, 0], fwd[:, 1])[:, None]

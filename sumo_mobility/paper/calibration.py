@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
-from ..model.mobility import SPEED_TARGET_M_S
+from ..model.mobility import SPEED_TARGET_M_S, steady_speed_paper_m_s
 from ..model.params import (
     GovernorParams,
     ModelParams,
@@ -90,18 +90,13 @@ def cell_times(p: ModelParams, cells: pd.DataFrame) -> tuple[np.ndarray, np.ndar
     """(model_s, mobility_only_s) per cell: the pedal step through the chain, and Ft straight in."""
     n = len(cells)
     iri = cells["iri_m_per_km"].to_numpy(float)
-    if p.reading == "distance_drag" and steady_distance_m(p) < DISTANCE_M:
+    # the ratio α·β/(Ko·Av·Rw²), the literal reading's steady speed, is where the
+    # distance_drag reading comes to rest [m]
+    if p.reading == "distance_drag" and steady_speed_paper_m_s(p) < DISTANCE_M:
         return np.full(n, np.inf), np.full(n, np.inf)
     model = event_times([p] * n, iri, cells["pedal_force_N"].to_numpy(float))
     only = event_times([p] * n, iri, cells["tractive_force_N"].to_numpy(float), mobility_only=True)
     return model, only
-
-
-def steady_distance_m(p: ModelParams) -> float:
-    """Where ``distance_drag`` comes to rest: α·β/(Ko·Av·Rw²) [m] (the input's α·Ft/Mv
-    balanced by the c-term, c·x, with c = Ko·Av·Rw²·Ft/(β·Mv))."""
-    v = p.vehicle
-    return v.wheels_alpha * v.driving_wheels_beta / v.drag_term_kg_m
 
 
 def _log_rms(model_s, paper_s) -> float | None:
@@ -142,7 +137,7 @@ def fit_reading(reading: str, static_gain: float, table2: pd.DataFrame,
     remark = ""
     if reading == "distance_drag":
         lo = base.with_values(drag_coefficient=CD_BOUNDS[0])
-        p, farthest = lo, steady_distance_m(lo)
+        p, farthest = lo, steady_speed_paper_m_s(lo)  # where it comes to rest [m]
         if farthest < DISTANCE_M:
             remark = (f"never reaches {DISTANCE_M:.0f} m: within the bounds it comes to rest at "
                       f"{farthest:.0f} m at most (Cd = {CD_BOUNDS[0]}); not fitted")

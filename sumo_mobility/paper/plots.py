@@ -6,7 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..model.response import step_response
+from ..model.mobility import SPEED_TARGET_M_S
+from ..model.response import DISTANCE_M, step_response
 
 
 def _pyplot():
@@ -65,8 +66,10 @@ def model_vs_paper(cal, path: Path) -> Path:
         label = f"{fit.name} (diag RMS {fit.rms_log_error_diagonal:.3f})"
         ax.scatter(r["paper_s"][d], r["model_s"][d], color=c, label=label, s=30)
         ax.scatter(r["paper_s"][~d], r["model_s"][~d], facecolors="none", edgecolors=c, s=18)
-    ax.axvline(1000 / 47, color="grey", ls=":", lw=1)
-    ax.text(1000 / 47 * 0.97, 6, "1000 m at 47 m/s", rotation=90, ha="right", va="bottom",
+    ax.axvline(DISTANCE_M / SPEED_TARGET_M_S, color="grey", ls=":", lw=1)
+    ax.text(DISTANCE_M / SPEED_TARGET_M_S * 0.97, 6,
+            f"{DISTANCE_M:.0f} m at {SPEED_TARGET_M_S:.0f} m/s", rotation=90, ha="right",
+            va="bottom",
             fontsize=7)
     ax.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="paper Table 2 time [s]",
            ylabel="model time [s]", title="Model vs paper (filled: Table 1 pairs)")

@@ -110,11 +110,3 @@ def fuel_by_edge(out_dir: Path, iri: pd.Series) -> pd.DataFrame:
     df = df.groupby(["vehicle_type", "edge_id"], sort=True, as_index=False)["fuel_l"].sum()
     df["iri_m_per_km"] = iri.reindex(df["edge_id"]).to_numpy(float)
     return df
-
-
-def write_tables(out_dir: Path, iri: pd.Series) -> dict:
-    files = {"trips_by_type": out_dir / "trips_by_type.csv",
-             "fuel_by_edge": out_dir / "fuel_by_edge.csv"}
-    trips_by_type(out_dir).to_csv(files["trips_by_type"], index=False)
-    fuel_by_edge(out_dir, iri).to_csv(files["fuel_by_edge"], index=False)
-    return files
