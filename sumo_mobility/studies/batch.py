@@ -72,11 +72,18 @@ class BatchError(SumoMobilityError, RuntimeError):
 
 @dataclass
 class BatchResult:
-    out_dir: Path
+    """What a batch did, and its tables (also written as CSV in ``out_dir``)."""
+
+    out_dir: Path  #: the batch folder: runs/<run_id>/, manifest.csv, results.csv
+    #: one row per run: run_id, variant, the swept values, status (ok, failed, pending),
+    #: duration_s and startup_s [s], the error of a failed run
     manifest: pd.DataFrame
+    #: one row per run and corridor: run_id, variant, the swept values, the corridor
+    #: summary (SUMMARY_COLUMNS: count; mean, median, p85, p95 travel time [s]) and the
+    #: run's statistics (STATS_COLUMNS)
     results: pd.DataFrame
-    ran: int
-    skipped: int
+    ran: int  #: runs made by this call [-]
+    skipped: int  #: complete runs found and kept (``--resume``) [-]
     #: on a Dask cluster: what was sent (``blobs``, ``blob_bytes``: the distinct input files,
     #: once each; ``task_bytes``: each run's spec and file list, pickled)
     shipped: dict | None = None

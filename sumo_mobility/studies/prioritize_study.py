@@ -15,13 +15,19 @@ from . import prioritize as pz
 
 @dataclass
 class StudyResult:
-    study: pz.Study
-    out_dir: Path
+    """A prioritisation study's ranking and chosen package (also in ``out_dir/report``)."""
+
+    study: pz.Study  #: the study file, as read
+    out_dir: Path  #: the study folder: the batches' runs and report/
+    #: one row per treatment: cost and benefit in the study's currency, vehicle-hours saved
+    #: per year [h] with its 95 % interval over seeds, fuel saved [l], present value, BCR
+    #: [-], rank (report.COLUMNS)
     ranking: pd.DataFrame
-    chosen: list
-    package: pd.DataFrame  # one row (the package run together), empty if nothing is chosen
-    failed_runs: int
-    files: dict = field(default_factory=dict)
+    chosen: list[str]  #: the treatments funded, by name
+    #: one row (the package run together), empty if nothing is chosen
+    package: pd.DataFrame
+    failed_runs: int  #: runs that failed in the study's batches [-]
+    files: dict[str, Path] = field(default_factory=dict)  #: the report's files, by name
 
     @property
     def sum_of_singles(self) -> dict:
