@@ -36,15 +36,21 @@ def prepare(s: Scenario, net_path: Path) -> tuple[NetArrays, pd.Series]:
     """The run's network arrays and every edge's IRI [m/km] (by edge id), from one parse."""
     net = network.load_net(net_path)
     edges = network.edge_table_of(net, net_path)
-    try:
-        iri = network.resolve_iri(edges, net_path, csv=s.iri_csv,
-                                  override=dict(s.iri_override),
-                                  default=s.iri_default_m_per_km, scale=s.iri_scale,
-                                  uniform=s.iri_uniform_m_per_km)
-    except network.NetworkError as exc:  # name the scenario whose [iri] keys these are
-        raise network.NetworkError(f"{s.source}: {exc}") from None
+    iri = scenario_iri(s, edges, net_path)
     lanes = {lane.getID(): lane.getLength() for e in net.getEdges() for lane in e.getLanes()}
     return NetArrays(edges, {e: i for i, e in enumerate(edges["edge_id"])},
                      edges["length_m"].to_numpy(float), edges["speed_m_s"].to_numpy(float),
                      iri.loc[edges["edge_id"]].to_numpy(float), np.zeros(len(edges), int),
                      edges["grade"].to_numpy(float), lanes, net), iri
+
+
+def scenario_iri(s: Scenario, edges: pd.DataFrame, net_path: Path) -> pd.Series:
+    """Every edge's IRI for a run of ``s`` [m/km], by edge id: the scenario's ``[iri]`` keys
+    over the network's own params (see ``network.resolve_iri`` for the precedence)."""
+    try:
+        return network.resolve_iri(edges, net_path, csv=s.iri_csv,
+                                   override=dict(s.iri_override),
+                                   default=s.iri_default_m_per_km, scale=s.iri_scale,
+                                   uniform=s.iri_uniform_m_per_km)
+    except network.NetworkError as exc:  # name the scenario whose [iri] keys these are
+        raise network.NetworkError(f"{s.source}: {exc}") from None
