@@ -90,6 +90,15 @@ def env():
 _done: dict[str, subprocess.CompletedProcess] = {}
 
 
+def _run(command: str, checkout: Path, env: dict) -> subprocess.CompletedProcess:
+    """A shell command of the docs, run once per session however often the docs show it."""
+    if command not in _done:
+        _done[command] = subprocess.run(["bash", "-o", "pipefail", "-c", command],
+                                        cwd=checkout, env=env, capture_output=True, text=True,
+                                        timeout=300)
+    return _done[command]
+
+
 def _check(what: str, p: subprocess.CompletedProcess) -> None:
     assert p.returncode == 0, (f"{what}\nexit {p.returncode}\n--- stdout\n{p.stdout[-3000:]}"
                                f"\n--- stderr\n{p.stderr[-3000:]}")
@@ -108,11 +117,7 @@ def test_the_docs_commands_run_as_shown(lang, body, not_run, checkout, env):
         return
     for command in _commands(body):
         command = INSTALL.sub("", command)
-        if command not in _done:
-            _done[command] = subprocess.run(["bash", "-o", "pipefail", "-c", command],
-                                            cwd=checkout, env=env, capture_output=True,
-                                            text=True, timeout=300)
-        _check(f"$ {command}", _done[command])
+        _check(f"$ {command}", _run(command, checkout, env))
 
 
 def test_every_block_is_run_or_says_why_not():
@@ -122,6 +127,75 @@ def test_every_block_is_run_or_says_why_not():
         lang, body, why = b.values
         assert why is None or why.strip(), f"{b.id}: a not-run mark must say why"
         assert body.strip(), f"{b.id}: an empty block"
+
+
+# -- the numbers next to the commands ---------------------------------------------------------
+
+#: a corridor's row as `sumo-mobility run` prints it: corridor, count, length_m,
+#: iri_mean_m_per_km, mean_s, median_s, p85_s, p95_s, mean_speed_m_s
+CORRIDOR_ROW = re.compile(r"^\s*(?P<corridor>[a-z]\w*)\s+(?P<count>\d+)\s+[\d.]+\s+(?P<iri>[\d.]+)"
+                          r"\s+(?P<mean>[\d.]+)\s+(?P<median>[\d.]+)\s+(?P<p85>[\d.]+)"
+                          r"\s+(?P<p95>[\d.]+)\s+[\d.]+\s*$", re.M)
+
+
+def _table(doc: Path, header: str) -> list[list[str]]:
+    """The body rows of the Markdown table of ``doc`` whose header row starts with ``header``."""
+    lines = doc.read_text().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith(header))
+    rows = []
+    for line in lines[start + 2:]:
+        if not line.startswith("|"):
+            break
+        rows.append([cell.strip() for cell in line.strip().strip("|").split("|")])
+    return rows
+
+
+def _printed(command: str, checkout: Path, env: dict) -> dict:
+    p = _run(command, checkout, env)
+    _check(f"$ {command}", p)
+    return {m["corridor"]: m for m in CORRIDOR_ROW.finditer(p.stdout)}
+
+
+def _one(x: str) -> str:
+    return f"{float(x):.1f}"
+
+
+@pytest.mark.sumo
+def test_the_corridor_tables_are_what_their_commands_print(checkout, env):
+    """docs/results.md's urban-corridor table and the README's summary of it, cell by cell
+    against the runs of the commands shown with them."""
+    run = None
+    for cells in _table(REPO / "docs" / "results.md", "| run | corridor | IRI |"):
+        run = cells[0].strip("`") or run
+        got = _printed(f"sumo-mobility run scenarios/{run}", checkout, env)[cells[1]]
+        assert cells[2:] == [got["iri"], got["count"], *map(_one, (got["mean"], got["median"],
+                                                                    got["p85"], got["p95"]))], run
+    for cells in _table(REPO / "README.md", "| run | main_eastbound | main_westbound |"):
+        got = _printed(f"sumo-mobility run scenarios/{cells[0].strip('`')}", checkout, env)
+        assert cells[1:] == [_one(got["main_eastbound"]["mean"]),
+                             _one(got["main_westbound"]["mean"])], cells[0]
+    main = _run("sumo-mobility run scenarios/urban_corridor.toml", checkout, env).stdout
+    assert "vehicles departed 2571, arrived 2571" in main and "collisions 0, teleports 0" in main
+
+
+@pytest.mark.sumo
+def test_the_papers_experiment_table_is_what_its_command_prints(checkout, env):
+    """docs/results.md's 1000 m table against `sumo-mobility run scenarios/paper_1000m.toml`."""
+    out = _run("sumo-mobility run scenarios/paper_1000m.toml", checkout, env)
+    _check("paper_1000m", out)
+    printed = {}
+    for m in re.finditer(r"^\s*iri(?P<iri>[\d.]+)_fy(?P<fy>\d+)\s+paper\s+[\d.]+\s+[\d.]+"
+                         r"\s+(?P<sumo>[\d.]+)\s+(?P<model>[\d.]+)\s+-?[\d.]+"
+                         r"\s+(?P<paper>[\d.]+)\s+(?P<text>[\d.]+)\s*$", out.stdout, re.M):
+        printed[(m["iri"], m["fy"])] = m
+    rows = _table(REPO / "docs" / "results.md", "| IRI | pedal [N] | SUMO [s] |")
+    assert len(rows) == len(printed) == 12
+    for iri, fy, sumo, model, paper, text in rows:
+        got = printed[(iri, fy)]
+        assert (sumo, model) == (got["sumo"], got["model"]), (iri, fy)
+        assert float(paper) == float(got["paper"]), (iri, fy)
+        # the text column is empty where the paper's text agrees with its table
+        assert float(text or paper) == float(got["text"]), (iri, fy)
 
 
 # -- links and paths -----------------------------------------------------------------------
@@ -173,14 +247,15 @@ def _moved() -> dict:
 
 @pytest.mark.parametrize("doc", DOCS, ids=lambda d: str(d.relative_to(REPO)))
 def test_module_paths_in_the_docs_are_todays(doc):
-    """A ``sumo_mobility/…py`` file the docs name exists, and a ``sumo_mobility.x.y`` they
+    """A file of ours the docs name (``sumo_mobility/…py``, ``tests/…``, ``bench/…``) exists, and a ``sumo_mobility.x.y`` they
     name imports; an old path (``sumo_mobility.batch``) only where the line says it is old."""
     import importlib
 
     moved, bad = _moved(), []
     for n, line in enumerate(doc.read_text().splitlines(), 1):
         for span in CODE_SPAN.findall(line):
-            for path in re.findall(r"sumo_mobility/[\w/]+\.(?:py|json)", span):
+            for path in re.findall(r"\b(?:sumo_mobility|tests|bench|scripts|examples|networks)/"
+                                   r"[\w/.-]+\.(?:py|json|mjs)\b", span):
                 if not (REPO / path).exists():
                     bad.append(f"line {n}: {path} does not exist")
             for dotted in re.findall(r"\bsumo_mobility(?:\.\w+)+", span):
