@@ -280,6 +280,16 @@ def test_module_paths_in_the_docs_are_todays(doc):
     assert not bad, f"{doc.relative_to(REPO)}:\n" + "\n".join(bad)
 
 
+def test_the_controllers_stages_are_its_methods():
+    """docs/controller.md names the controller's stages by method: each one exists."""
+    from sumo_mobility.simulation.controller import Controller
+
+    named = set(re.findall(r"`Controller\.(\w+)`", (REPO / "docs" / "controller.md").read_text()))
+    assert named, "docs/controller.md names no Controller methods"
+    missing = sorted(name for name in named if not callable(getattr(Controller, name, None)))
+    assert not missing, f"docs/controller.md names Controller methods that don't exist: {missing}"
+
+
 def test_the_architecture_lists_every_module_and_no_other():
     """docs/architecture.md's tree against ``find sumo_mobility -name '*.py'``."""
     text = (REPO / "docs" / "architecture.md").read_text()
