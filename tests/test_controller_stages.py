@@ -1,0 +1,168 @@
+"""Each stage of the controller's step, tested alone on a real run (libsumo).
+
+The stages are those of ``simulation/controller.py``: arrivals and departures, SUMO's speeds,
+the edge and IRI under each vehicle, the pedal, the batched model step, the commands.  A run
+of the urban corridor under the paper's readings (driver pedal, signals that hold vehicles)
+is observed through the session's observer hook, and each stage is checked against SUMO or
+against the model layer's own functions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import REPO
+
+from sumo_mobility import scenario, simulation
+from sumo_mobility.model import stepper
+from sumo_mobility.model.driver import driver_pedal
+from sumo_mobility.model.mobility import SPEED
+from sumo_mobility.scenario import with_changes
+from sumo_mobility.simulation import controller as ctl_mod
+from sumo_mobility.simulation.fleet import PAPER
+
+pytestmark = pytest.mark.sumo
+
+#: the run is observed from this time on, when the corridor is busy and signals hold queues [s]
+OBSERVE_FROM_S = 300.0
+END_S = 420.0
+
+
+@pytest.fixture(scope="module")
+def observed():
+    s = scenario.load(REPO / "scenarios" / "urban_corridor.toml",
+                      [("vehicle.preset", "paper"), ("vehicle.types.truck.preset", "paper")])
+    s = with_changes(s, end_s=END_S)
+    session = simulation.Session(s, None)
+    snaps = []
+
+    def observe(t, fleet, commands):
+        if t < OBSERVE_FROM_S or len(fleet) < 10:
+            return
+        V = session.lib.vehicle
+        snaps.append({
+            "t": t, "ids": list(fleet.ids),
+            "sumo_speed": np.array([V.getSpeed(v) for v in fleet.ids]),
+            "road": [V.getRoadID(v) for v in fleet.ids],
+            "v_prev": fleet.v_prev.copy(), "v_sent": fleet.v_sent.copy(),
+            "edge": fleet.edge.copy(), "mode": fleet.mode.copy(),
+            "commands": commands})
+
+    session.add_observer(observe)
+    session.start()
+    try:
+        while not session.done():
+            session.step()
+            if snaps and snaps[-1]["t"] >= END_S - 2 * s.step_length_s:
+                break
+        ctl = session.ctl
+        rows = np.flatnonzero(ctl.fleet.mode == PAPER)
+        z = ctl.fleet.z[rows].copy()
+        pedal, pidx = ctl.pedal(rows, z.copy())
+        stage = {"rows": rows, "z": z, "pedal": pedal, "pidx": pidx,
+                 "iri": ctl.iri_under(rows), "edge": ctl.fleet.edge[rows].copy(),
+                 "model": ctl.fleet.model[rows].copy()}
+        yield session, snaps, stage
+    finally:
+        session.close()
+
+
+def test_sumo_speeds_are_what_sumo_reports(observed):
+    _, snaps, _ = observed
+    assert len(snaps) > 50
+    for snap in snaps:
+        np.testing.assert_array_equal(snap["v_prev"], snap["sumo_speed"])
+
+
+def test_the_edge_under_each_vehicle_is_sumos(observed):
+    """On a normal edge (not inside a junction), the tracked edge is SUMO's road."""
+    session, snaps, _ = observed
+    names = session.net.edges["edge_id"].to_numpy()
+    checked = 0
+    for snap in snaps:
+        for road, e in zip(snap["road"], snap["edge"]):
+            if not road.startswith(":"):
+                assert names[e] == road
+                checked += 1
+    assert checked > 500
+
+
+def test_the_iri_under_each_vehicle_is_its_edges(observed):
+    session, _, stage = observed
+    np.testing.assert_array_equal(stage["iri"], session.net.iri[stage["edge"]])
+    assert len(set(stage["iri"])) > 1  # the corridor's segments differ in condition
+
+
+def test_the_driver_pedal_is_the_model_layers_on_the_banks_levels(observed):
+    session, _, stage = observed
+    ctl, s = session.ctl, session.s
+    f = ctl.fleet
+    rows = stage["rows"]
+    v_des = np.minimum(f.v_max[rows], f.speed_factor[rows] * ctl.net.speed[stage["edge"]])
+    want = driver_pedal(v_des, stage["z"][:, SPEED], stage["iri"], ctl.ff[stage["model"]],
+                        s.driver_gain_N_per_m_s, s.pedal_max_N)
+    got = stage["pedal"]
+    np.testing.assert_array_equal(got, ctl.bank.pedal_levels[stage["pidx"]])
+    assert np.all(np.abs(got - want) <= ctl_mod.DRIVER_PEDAL_STEP_N / 2 + 1e-9)
+    assert np.all((got >= 0) & (got <= s.pedal_max_N))
+
+
+def test_the_model_step_is_the_steppers(observed):
+    session, _, stage = observed
+    ctl = session.ctl
+    bank = ctl.bank
+    lvl = ctl.net.iri_level[stage["edge"]]
+    got = ctl.model_step(stage["z"].copy(), stage["model"], lvl, stage["pidx"], stage["pedal"])
+    want = stepper.step(bank, stage["z"].copy(), bank.index(stage["model"], lvl, stage["pidx"]),
+                        stage["pedal"])
+    np.testing.assert_array_equal(got, want)
+
+
+def test_held_vehicles_take_sumos_speed(observed):
+    """Where SUMO drove slower than commanded, the model's speed becomes SUMO's (no wind-up),
+    through stepper.correct_speed."""
+    session, _, stage = observed
+    ctl = session.ctl
+    f = ctl.fleet
+    rows = stage["rows"]
+    v = f.v_prev[rows] * 0.5  # as if SUMO had held every vehicle to half its speed
+    z = stage["z"].copy()
+    held = np.abs(v - f.v_sent[rows]) > ctl_mod.HELD_TOLERANCE_M_S
+    assert held.sum() > 5
+    ctl.sync_with_sumo(rows, z, v)
+    np.testing.assert_array_equal(z[held, SPEED], v[held])
+    np.testing.assert_array_equal(z[~held], stage["z"][~held])
+    assert ctl_mod.correct_speed is stepper.correct_speed
+
+
+@pytest.mark.parametrize("ballistic", [False, True])
+def test_the_speed_command_reproduces_the_models_distance(observed, ballistic):
+    """SUMO's position update with the command covers the model's distance over the step."""
+    session, _, _ = observed
+    ctl = session.ctl
+    dt = ctl.dt
+    rng = np.random.default_rng(3)
+    v, dx = rng.uniform(0, 20, 50), rng.uniform(0, 25, 50)
+    before = ctl.ballistic
+    try:
+        ctl.ballistic = ballistic
+        cmd = ctl.speed_command(dx, v)
+    finally:
+        ctl.ballistic = before
+    covered = (0.5 * (v + cmd) if ballistic else cmd) * dt
+    ok = cmd > 0
+    np.testing.assert_allclose(covered[ok], dx[ok], rtol=1e-12)
+    assert np.all(cmd >= 0)
+
+
+def test_only_changed_commands_are_sent(observed):
+    """A command is sent where it changed: every one sent differs from the last sent."""
+    _, snaps, _ = observed
+    sent = 0
+    for before, after in zip(snaps, snaps[1:]):
+        last = dict(zip(before["ids"], before["v_sent"]))
+        for vid, value in after["commands"].speed.items():
+            sent += 1
+            if vid in last and np.isfinite(last[vid]):
+                assert abs(value - last[vid]) > ctl_mod.COMMAND_TOLERANCE_M_S
+    assert sent > 100
