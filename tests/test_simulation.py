@@ -242,3 +242,17 @@ def test_without_an_output_folder_nothing_is_written_beside_the_config():
     r = simulation.run(s, None)
     assert r.stats["departed"] > 0 and r.files == {}
     assert set(s.sumocfg.parent.iterdir()) == before  # its tripinfo and log went elsewhere
+
+
+def test_a_run_parses_its_network_once_and_constructing_a_session_does_nothing(tmp_path):
+    """The constructor has no side effects; start() parses the .net.xml once (sumolib)."""
+    from unittest import mock
+    s = with_changes(scenario.load(SC / "urban_corridor.toml"), end_s=60.0)
+    out = tmp_path / "run"
+    with mock.patch.object(sumolib.net, "readNet", wraps=sumolib.net.readNet) as read:
+        session = simulation.Session(s, out)
+        assert read.call_count == 0 and not out.exists() and session.lib is None
+        session.run_to_end()
+        session.result()
+    assert read.call_count == 1
+    assert (out / "travel_times.csv").is_file()
