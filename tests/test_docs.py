@@ -306,4 +306,6 @@ def test_the_architecture_lists_every_module_and_no_other():
             listed.add("/".join(stack + [name]))
     actual = {str(p.relative_to(REPO)) for p in (REPO / "sumo_mobility").rglob("*.py")}
     assert listed == actual, (f"missing from docs/architecture.md: {sorted(actual - listed)}; "
-                              f"listed but gone: {sorted(listed - actual)}")
+                              f"listed but gone: {sorted(listed - actual)} (its 'Every module' "
+                              f"list has one line per module: the first sentence of its "
+                              f"docstring)")
