@@ -1,10 +1,17 @@
 // Open a URL in headless Chromium (Debian's, not a downloaded one) and save a screenshot.
-// Usage: node screenshot.mjs URL OUT.png [WAIT_MS]
+// Usage: node screenshot.mjs URL OUT.png [WAIT_MS] [MAX_WAIT_MS]
+//
+// The viewer needs real seconds after load before the recording shows, and more while it is
+// still taking the recording in (on a busy machine, a plot's axes fitted to half of it): after
+// WAIT_MS the page is shot every STEP_MS until two shots in a row are the same picture, or
+// MAX_WAIT_MS have passed (then the last shot is kept, with a warning).
+import { writeFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
 
-const [, , url, out, waitMs = '15000'] = process.argv;
+const [, , url, out, waitMs = '15000', maxWaitMs = '90000'] = process.argv;
+const STEP_MS = 2000;
 if (!url || !out) {
-  console.error('usage: node screenshot.mjs URL OUT.png [WAIT_MS]');
+  console.error('usage: node screenshot.mjs URL OUT.png [WAIT_MS] [MAX_WAIT_MS]');
   process.exit(2);
 }
 const browser = await chromium.launch({
@@ -17,11 +24,23 @@ const browser = await chromium.launch({
 });
 try {
   const page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
-  page.on('console', (m) => { if (m.type() === 'error') console.error('[page]', m.text()); });
+  // the first line of each error (offline, the viewer's font and analytics fetches fail)
+  page.on('console', (m) => { if (m.type() === 'error') console.error('[page]', m.text().split('\n')[0]); });
   await page.goto(url, { waitUntil: 'load', timeout: 60000 });
-  // the viewer needs real seconds after load before the recording shows
   await page.waitForTimeout(Number(waitMs));
-  await page.screenshot({ path: out });
+  const end = Date.now() + Math.max(Number(maxWaitMs) - Number(waitMs), 0);
+  let shot = await page.screenshot();
+  for (;;) {
+    await page.waitForTimeout(STEP_MS);
+    const next = await page.screenshot();
+    if (next.equals(shot)) break;
+    shot = next;
+    if (Date.now() > end) {
+      console.error(`screenshot.mjs: the page still changed after ${maxWaitMs} ms; keeping the last shot`);
+      break;
+    }
+  }
+  writeFileSync(out, shot);
 } finally {
   await browser.close();
 }

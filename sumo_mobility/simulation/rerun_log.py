@@ -15,6 +15,10 @@ Everything goes on a ``sim_time`` timeline (seconds of simulated time):
   ``corridors/summary`` at the end;
 * ``settings``: the scenario and the model preset as a Markdown document.
 
+Paths in a recording are never this machine's absolute paths (:func:`portable_path`):
+relative to the scenario file's folder, as the scenario file names them, or ``~/...``.
+The default layout (:meth:`RerunLogger._send_blueprint`) shows every entity above.
+
 Nothing here waits without a bound (issue 13): before a run, ``connect`` checks that
 something accepts a TCP connection at the viewer's address (a clear :class:`RerunError`, or a
 .rrd in the run folder with ``on_unreachable = "save"``); at the end, the flush and the
@@ -27,11 +31,13 @@ from __future__ import annotations
 import atexit
 import json
 import logging
+import os
 import socket
 import threading
 import time
-from dataclasses import fields
-from pathlib import Path
+from collections.abc import Mapping
+from dataclasses import fields, is_dataclass
+from pathlib import Path, PurePath
 
 import numpy as np
 
@@ -105,6 +111,67 @@ def speed_colors(speed: np.ndarray) -> np.ndarray:
     return (slow + s * (fast - slow)).astype(np.uint8)
 
 
+def portable_path(path, base: Path | None) -> str:
+    """``path`` as a recording shows it, never as this machine's absolute path: relative to
+    ``base`` (the scenario file's folder) when the two share a folder below the root
+    (``../networks/x.net.xml``, as the scenario file names it), else under the user's home
+    as ``~/...``, else by its name alone (where it lies on this machine tells the reader of
+    a recording nothing)."""
+    p = Path(os.path.abspath(os.path.expanduser(str(path))))
+    if base is not None:
+        b = Path(os.path.abspath(base))
+        if os.path.commonpath([p, b]) != p.anchor:
+            return Path(os.path.relpath(p, b)).as_posix()
+    home = Path.home()
+    if p == home or home in p.parents:
+        return "~/" + p.relative_to(home).as_posix()
+    return p.name
+
+
+def portable(value, base: Path | None, run_dir: Path | None = None):
+    """``value`` made fit for a recording, as plain JSON-able data: every path in it (a
+    ``Path``, an absolute path as a string, a comma-separated list of those as SUMO options
+    hold them, or a path relative to ``run_dir`` that leads out of it, as the SUMO command
+    line names the scenario's files) as :func:`portable_path` gives it.  Dataclasses become
+    dicts, tuples and sets lists; other values are left alone."""
+    def walk(v):
+        if isinstance(v, PurePath):
+            return portable_path(v, base)
+        if isinstance(v, str):
+            return _portable_str(v, base, run_dir)
+        if is_dataclass(v) and not isinstance(v, type):
+            return {f.name: walk(getattr(v, f.name)) for f in fields(v)}
+        if isinstance(v, Mapping):
+            return {k: walk(x) for k, x in v.items()}
+        if isinstance(v, (set, frozenset)):
+            return sorted((walk(x) for x in v), key=str)
+        if isinstance(v, (list, tuple)):
+            return [walk(x) for x in v]
+        return v
+    return walk(value)
+
+
+def _portable_str(s: str, base: Path | None, run_dir: Path | None) -> str:
+    if "," in s:
+        parts = s.split(",")
+        if any(os.path.isabs(x.strip()) or x.strip().startswith("..") for x in parts):
+            return ",".join(_portable_str(x.strip(), base, run_dir) for x in parts)
+        return s
+    if os.path.isabs(s):
+        return portable_path(s, base)
+    if run_dir is not None and s.startswith(".."):
+        there = Path(os.path.normpath(run_dir / s))
+        if run_dir not in there.parents and there.exists():
+            return portable_path(there, base)
+    return s
+
+
+def _scenario_folder(scenario) -> Path | None:
+    """The folder of the scenario's file (what its paths are relative to), if it has one."""
+    src = getattr(scenario, "source", None)
+    return Path(src).resolve().parent if src else None
+
+
 class RerunLogger:
     """Logs one run to Rerun; the simulation calls it, it never calls SUMO."""
 
@@ -125,6 +192,10 @@ class RerunLogger:
                 log.warning("no Rerun viewer at %s (%s): saving the recording as %s in the "
                             "run folder instead (rerun.on_unreachable = 'save')",
                             options.address, why, f"{scenario.name}.rrd")
+        #: what paths in the recording are relative to: the scenario file's folder
+        self.base = _scenario_folder(scenario)
+        #: the run folder: the run's statistics name SUMO's files relative to it
+        self.run_dir = Path(out_dir).resolve() if out_dir is not None else None
         self.rec = rr.RecordingStream("sumo_mobility",
                                       recording_id=f"{scenario.name}-seed{scenario.seed}")
         self.path = None
@@ -139,27 +210,57 @@ class RerunLogger:
         elif self.mode == "connect":
             _bound_rerun_shutdown(options.timeout_s)
             self.rec.connect_grpc(options.address)
-        self._send_blueprint()
+        if self.mode != "save":  # a saved recording gets its layout at the end
+            self._send_blueprint()
         self.series: dict[str, dict[str, list]] = {}
         self.class_of: dict[str, int] = {}  # vehicle id -> class id (1..65535)
         self._context_size = 0  # how many of them the logged annotation context holds
         self.sampled = 0
+        self.sent_series: list[str] = []  # the sampled vehicles whose series went out
         self.steps = 0
         self._frames = _empty_frames()
         self.rec.log("vehicles", rr.Points2D.from_fields(radii=rr.Radius.ui_points(3.0)),
                      static=True)
 
     # -- once ----------------------------------------------------------------------------
-    def _send_blueprint(self) -> None:
-        """The default layout: the network and vehicles large, times and summary beside."""
+    #: The sampled vehicles' series, each a tab of the default layout: (name, title) [unit].
+    SERIES_TABS = (("speed_m_s", "sampled vehicles: speed [m/s]"),
+                   ("tractive_force_N", "sampled vehicles: tractive force [N]"),
+                   ("pedal_force_N", "sampled vehicles: pedal force [N]"),
+                   ("iri_m_per_km", "sampled vehicles: IRI under the vehicle [m/km]"))
+
+    def _send_blueprint(self, sampled: list[str] | None = None) -> None:
+        """The default layout: the network and vehicles large, times and summary beside.
+
+        The time series views span the whole run: the viewer's own default is a window of
+        about a minute around the time cursor, and a viewer that opens a finished recording
+        puts the cursor at its end, where the sampled vehicles (the first ones to depart)
+        have long left; the panel showed empty axes.  With the ids of the ``sampled``
+        vehicles (a saved recording gets its layout at the end, when they are known) each
+        quantity has a tab of its own, in its own unit; without (a live viewer gets its
+        layout at the start), one view shows all of ``series``."""
         import rerun.blueprint as rrb
+        whole = rrb.TimeAxis(view_range=rrb.TimeRange(start=rrb.TimeRangeBoundary.infinite(),
+                                                      end=rrb.TimeRangeBoundary.infinite()))
+        # 50 vehicles by default: a legend would hide the plot
+        quiet = rrb.PlotLegend(visible=False)
+        if sampled is None:
+            series = [rrb.TimeSeriesView(name="sampled vehicles: speed [m/s], forces [N], "
+                                         "IRI [m/km]", origin="/series", axis_x=whole,
+                                         plot_legend=quiet)]
+        else:
+            series = [rrb.TimeSeriesView(name=title, origin="/series", axis_x=whole,
+                                         plot_legend=quiet,
+                                         contents=[f"/series/{v}/{name}" for v in sampled])
+                      for name, title in self.SERIES_TABS] if sampled else []
         self.rec.send_blueprint(rrb.Blueprint(
             rrb.Horizontal(
                 rrb.Spatial2DView(name="network by IRI, vehicles by speed", origin="/",
                                   contents=["/network/**", "/vehicles"]),
                 rrb.Vertical(
-                    rrb.TimeSeriesView(name="corridor travel times [s]", origin="/corridors"),
-                    rrb.TimeSeriesView(name="sampled vehicles", origin="/series"),
+                    rrb.TimeSeriesView(name="corridor travel times [s]", origin="/corridors",
+                                       axis_x=whole),
+                    *([rrb.Tabs(*series)] if len(series) > 1 else series),
                     rrb.Tabs(rrb.TextDocumentView(origin="/corridors/summary"),
                              rrb.TextDocumentView(origin="/network/iri_scale"),
                              rrb.TextDocumentView(origin="/settings"))),
@@ -202,8 +303,10 @@ class RerunLogger:
             + scale, media_type=rr.MediaType.MARKDOWN), static=True)
 
     def log_settings(self, scenario, models) -> None:
+        """The scenario and its models as a document; its paths relative to the scenario
+        file's folder (see :func:`portable`), as the scenario file itself names them."""
         rr = self.rr
-        s = {f.name: getattr(scenario, f.name) for f in fields(scenario)}
+        s = {f.name: portable(getattr(scenario, f.name), self.base) for f in fields(scenario)}
         text = ["# Scenario `" + scenario.name + "`", "", "```json",
                 json.dumps(s, indent=2, default=str), "```", "", "## Vehicle models", ""]
         for p in models:
@@ -287,6 +390,7 @@ class RerunLogger:
         if not b or not b["t"]:
             return
         rr = self.rr
+        self.sent_series.append(vid)
         idx = [rr.TimeColumn("sim_time", duration=np.asarray(b["t"]))]
         for name in ("speed_m_s", "tractive_force_N", "pedal_force_N", "iri_m_per_km"):
             self.rec.send_columns(f"series/{vid}/{name}", indexes=idx,
@@ -302,12 +406,15 @@ class RerunLogger:
         self._log_context()
         for vid in list(self.series):
             self.flush_series(vid)
+        if self.mode == "save":
+            self._send_blueprint(self.sent_series)
         rr = self.rr
         md = summary.to_markdown(index=False, floatfmt=".1f") if _has_tabulate() else \
             "```\n" + summary.to_string(index=False) + "\n```"
         self.rec.log("corridors/summary", rr.TextDocument(
             "# Corridor travel times [s]\n\n" + md + "\n\n## Run\n\n```json\n"
-            + json.dumps(stats, indent=2, default=float) + "\n```",
+            + json.dumps(portable(stats, self.base, self.run_dir), indent=2, default=float)
+            + "\n```",
             media_type=rr.MediaType.MARKDOWN), static=True)
         self.close()
 
