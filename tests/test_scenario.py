@@ -49,6 +49,10 @@ routes = ["{REPO}/scenarios/paper_1000m.rou.xml"]
     ("[iri]\nscale = 'big'\n", "iri.scale must be a number"),
     ("[[corridors]]\nname = 'c'\n", "needs 'edges' or both 'from' and 'to'"),
     ("[[corridors]]\nname = 'c'\nedges = ['a']\nfrm = 'x'\n", "'corridors[0].frm'"),
+    ("[vehicle.types.car]\npresett = 'paper'\n",
+     "'vehicle.types.car.presett' (did you mean 'vehicle.types.car.preset'?)"),
+    ("[sumo]\nadditional = [3]\n", "sumo.additional[0] must be a string, got 3"),
+    ("[pedal.types]\ncar = 'hard'\n", "pedal.types.car must be a number, got 'hard'"),
 ])
 def test_scenario_errors_name_file_key_and_value(tmp_path, extra, words):
     text = BASE.replace("[sumo]\n", "[sumo]\n" + extra.split("\n", 1)[1]) \

@@ -76,9 +76,10 @@ def config_inputs(cfg: Path) -> list[tuple[str, Path]]:
     out = []
     for el in root.iter():
         opt = CONFIG_SYNONYMS.get(_tag(el), _tag(el))
-        if opt in CONFIG_INPUTS and el.get("value"):
+        value = el.get("value")
+        if opt in CONFIG_INPUTS and value:
             out += [(opt, (cfg.parent / v.strip()).resolve())
-                    for v in el.get("value").split(",") if v.strip()]
+                    for v in value.split(",") if v.strip()]
     return out
 
 

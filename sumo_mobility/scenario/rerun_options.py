@@ -10,6 +10,8 @@ import math
 from dataclasses import dataclass
 from urllib.parse import urlsplit
 
+from ..errors import SumoMobilityError
+
 MODES = ("off", "save", "spawn", "connect")
 #: What ``connect`` does when nothing accepts a connection at the address: stop with a
 #: :class:`RerunError` before the run, or save the .rrd in the run folder (with a warning).
@@ -22,6 +24,14 @@ ON_UNREACHABLE = ("error", "save")
 TIMEOUT_S = 10.0
 #: The schemes the SDK accepts, with the port each implies when the address names none.
 _SCHEME_PORTS = {"rerun+http": 80, "rerun+https": 443, "rerun": 443}
+
+
+class RerunOptionsError(SumoMobilityError, ValueError):
+    """A ``[rerun]`` option that can't be used; the message names the key and the value.
+    A ValueError still, so that code catching those (and the scenario loader, which adds
+    the file's name) goes on working."""
+
+
 @dataclass(frozen=True)
 class RerunOptions:
     """Where logs go and how much.
@@ -48,37 +58,38 @@ class RerunOptions:
     timeout_s: float = TIMEOUT_S
     on_unreachable: str = "error"
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.mode not in MODES:
-            raise ValueError(f"rerun.mode must be one of {MODES}, got {self.mode!r}")
+            raise RerunOptionsError(f"rerun.mode must be one of {MODES}, got {self.mode!r}")
         if self.mode == "connect" and not self.address:
-            raise ValueError("rerun.mode 'connect' needs rerun.address")
+            raise RerunOptionsError("rerun.mode 'connect' needs rerun.address")
         if not (isinstance(self.every_n_steps, int) and self.every_n_steps >= 1):
-            raise ValueError(f"rerun.every_n_steps must be an integer >= 1, "
-                             f"got {self.every_n_steps!r}")
+            raise RerunOptionsError(f"rerun.every_n_steps must be an integer >= 1, "
+                                    f"got {self.every_n_steps!r}")
         if not (isinstance(self.series_vehicles, int) and self.series_vehicles >= 0):
-            raise ValueError(f"rerun.series_vehicles must be an integer >= 0, "
-                             f"got {self.series_vehicles!r}")
+            raise RerunOptionsError(f"rerun.series_vehicles must be an integer >= 0, "
+                                    f"got {self.series_vehicles!r}")
         t = self.timeout_s
         if isinstance(t, bool) or not isinstance(t, (int, float)) or not math.isfinite(t) \
                 or t <= 0:
-            raise ValueError(f"rerun.timeout_s must be a number of seconds > 0, got {t!r}")
+            raise RerunOptionsError(f"rerun.timeout_s must be a number of seconds > 0, "
+                                    f"got {t!r}")
         if self.on_unreachable not in ON_UNREACHABLE:
-            raise ValueError(f"rerun.on_unreachable must be one of {ON_UNREACHABLE}, "
-                             f"got {self.on_unreachable!r}")
-        if self.mode == "connect":
+            raise RerunOptionsError(f"rerun.on_unreachable must be one of {ON_UNREACHABLE}, "
+                                    f"got {self.on_unreachable!r}")
+        if self.mode == "connect" and self.address:  # (no address: refused above)
             viewer_endpoint(self.address)  # a malformed address is named before the run
 
 
 def viewer_endpoint(address: str) -> tuple[str, int]:
-    """(host, port) of a ``rerun+http://HOST:PORT/proxy`` address; a ValueError naming
-    ``rerun.address`` for anything else."""
+    """(host, port) of a ``rerun+http://HOST:PORT/proxy`` address; a RerunOptionsError (a
+    ValueError) naming ``rerun.address`` for anything else."""
     try:
         parts = urlsplit(address)
         host, port = parts.hostname, parts.port
     except (ValueError, AttributeError, TypeError):
         host = port = parts = None
     if parts is None or parts.scheme not in _SCHEME_PORTS or not host:
-        raise ValueError(f"rerun.address must look like rerun+http://HOST:PORT/proxy "
-                         f"(scheme one of {tuple(_SCHEME_PORTS)}), got {address!r}")
+        raise RerunOptionsError(f"rerun.address must look like rerun+http://HOST:PORT/proxy "
+                                f"(scheme one of {tuple(_SCHEME_PORTS)}), got {address!r}")
     return host, port if port is not None else _SCHEME_PORTS[parts.scheme]

@@ -1,42 +1,35 @@
 """Scenario files (TOML) → validated, frozen :class:`Scenario`.
 
 Paths in a scenario file are relative to the file.  Every key is checked: a typo
-or an unknown key is an error that names it (and suggests the likely one).
+or an unknown key is an error that names it (and suggests the likely one).  The keys and
+their types are those :data:`.schema.SCENARIO` declares (the reference docs come from it);
+this module checks the values: files that must exist, presets, ranges with their reasons,
+the user's .sumocfg, corridors.
 """
 
 from __future__ import annotations
 
 import copy
 import difflib
-import math
+import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-try:
+if sys.version_info >= (3, 11):
     import tomllib
-except ModuleNotFoundError:  # Python 3.10
+else:  # Python 3.10
     import tomli as tomllib
 
-from ..errors import SumoMobilityError
 from ..model import presets
 from ..model.params import ModelParams
-from . import sumocfg
+from . import schema, sumocfg
 from .rerun_options import RerunOptions
+from .schema import PEDAL_MAX_N, PEDAL_MODES, STEP_RANGE_S, ScenarioError  # noqa: F401
 
-PEDAL_MODES = ("constant", "driver")
-#: the heaviest pedal force a scenario may give [N]: well above a driver's leg (about 1 kN);
-#: the driver mode's bank holds one exact discretisation per newton up to it
-PEDAL_MAX_N = 2000.0
-#: step lengths SUMO's models are meant for [s]
-STEP_RANGE_S = (0.001, 10.0)
 #: memory a running vehicle takes in SUMO and in our arrays, generously [bytes]
 BYTES_PER_VEHICLE = 64 * 1024
-
-
-class ScenarioError(SumoMobilityError, ValueError):
-    """A scenario that can't be run; the message names the file, the key and the value."""
 
 
 @dataclass(frozen=True)
@@ -124,69 +117,25 @@ class Scenario:
         return (types[vtype], True) if vtype in types else (self.vehicle, False)
 
 
-SCHEMA = {
-    "name": str,
-    "sumo": {"config": str, "net": str, "routes": list, "additional": list,
-             "step_length_s": float, "begin_s": float, "end_s": float, "seed": int,
-             "time_to_teleport_s": float, "demand_scale": float, "args": list},
-    "iri": {"csv": str, "default_m_per_km": float, "scale": float, "override": dict,
-            "uniform_m_per_km": float, "reference_m_per_km": float},
-    "vehicle": {"preset": str, "overrides": dict, "types": dict, "classes": dict},
-    "pedal": {"mode": str, "force_N": float, "types": dict, "driver_gain_N_per_m_s": float,
-              "max_N": float},
-    "controller": {"enabled": bool},
-    "corridors": list,
-    "output": {"dir": str, "vehroute_exit_times": bool, "compare_paper": bool,
-               "trips": bool},
-    "rerun": {"mode": str, "address": str, "every_n_steps": int, "series_vehicles": int,
-              "timeout_s": float, "on_unreachable": str},
-}
-CORRIDOR_KEYS = {"name": str, "edges": list, "from": str, "to": str}
-TYPE_KEYS = {"preset": str, "overrides": dict}
+#: the keys of a scenario file and their Python types, ``{section: {key: type}}``, from the
+#: schema (:mod:`.schema` declares every key, its unit, default and meaning)
+SCHEMA = schema.python_types()
 
 
 def _where(src, key):
     return f"{src}: {key}"
 
 
-def _check_keys(table: dict, allowed: dict, src, prefix: str) -> None:
-    for key in table:
-        if key not in allowed:
-            hint = difflib.get_close_matches(key, list(allowed), n=1)
-            also = f" (did you mean {prefix + hint[0]!r}?)" if hint else ""
-            raise ScenarioError(f"{src}: unknown key {prefix + key!r}{also}; "
-                                f"known: {sorted(allowed)}")
-
-
 def _typed(value, kind, src, key):
-    if kind is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)) \
-                or not math.isfinite(value):
-            raise ScenarioError(f"{_where(src, key)} must be a number, got {value!r}")
-        return float(value)
-    if kind is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise ScenarioError(f"{_where(src, key)} must be an integer, got {value!r}")
-        return value
-    if not isinstance(value, kind):
-        raise ScenarioError(f"{_where(src, key)} must be a {kind.__name__}, got {value!r}")
-    return value
+    """``value`` as ``kind`` (float, int, str...), else an error naming the file, key, value."""
+    name = {float: "number", int: "integer", str: "string", bool: "boolean", list: "array",
+            dict: "table"}[kind]
+    return schema.typed(value, name, src, key, convert=True)
 
 
 def _validate(raw: dict, src) -> None:
-    _check_keys(raw, SCHEMA, src, "")
-    for section, spec in SCHEMA.items():
-        if section not in raw:
-            continue
-        if isinstance(spec, dict):
-            if not isinstance(raw[section], dict):
-                raise ScenarioError(f"{src}: [{section}] must be a table, got {raw[section]!r}")
-            _check_keys(raw[section], spec, src, f"{section}.")
-            for k, kind in spec.items():
-                if k in raw[section]:
-                    raw[section][k] = _typed(raw[section][k], kind, src, f"{section}.{k}")
-        else:
-            raw[section] = _typed(raw[section], spec, src, section)
+    """Every key and type (numbers made floats); the checks of values follow in from_dict."""
+    schema.SCENARIO.validate(raw, src, convert=True)
 
 
 def _path(base: Path, value: str, src, key: str, must_exist: bool = True) -> Path:
@@ -247,7 +196,7 @@ def _sumo_values(sumo: dict, config: dict, src, cfg=None) -> tuple[dict, frozens
 
 
 def _vehicle_spec(table: dict, src, key: str) -> VehicleSpec:
-    _check_keys(table, TYPE_KEYS, src, f"{key}.")
+    """A preset and its overrides (their keys and types checked by the schema)."""
     preset = table.get("preset", "paper")
     if not isinstance(preset, str) or preset not in presets.all_names():
         hint = difflib.get_close_matches(str(preset), presets.all_names(), n=1)
@@ -361,10 +310,7 @@ def _corridors(items, src) -> tuple:
                             f"tables (name and edges), or leave the key out")
     out, seen = [], set()
     for i, c in enumerate(items):
-        key = f"corridors[{i}]"
-        if not isinstance(c, dict):
-            raise ScenarioError(f"{_where(src, key)} must be a table, got {c!r}")
-        _check_keys(c, CORRIDOR_KEYS, src, f"{key}.")
+        key = f"corridors[{i}]"  # a table of known keys: the schema checked it
         name = c.get("name")
         if not name:
             raise ScenarioError(f"{_where(src, key)}: needs a 'name'")

@@ -104,15 +104,17 @@ def redirect_additional(path: Path, run_dir: Path, scratch: Path) -> Path:
     changed = False
     for el in root.iter():
         out_attr = OUTPUT_ELEMENTS.get(el.tag)
-        if out_attr and el.get(out_attr):
-            rel = Path(el.get(out_attr))
+        out_value = el.get(out_attr) if out_attr else None
+        if out_attr and out_value:
+            rel = Path(out_value)
             target = Path(run_dir) / (rel.name if rel.is_absolute() else rel)
             # relative to the copy (SUMO reads it so), so that the run folder can move
             el.set(out_attr, os.path.relpath(target, scratch))
             changed = True
         for attr in INPUT_ATTRIBUTES:
-            if attr != out_attr and el.get(attr) and not Path(el.get(attr)).is_absolute():
-                el.set(attr, str((path.parent / el.get(attr)).resolve()))
+            value = el.get(attr)
+            if attr != out_attr and value and not Path(value).is_absolute():
+                el.set(attr, str((path.parent / value).resolve()))
     if not changed:
         return path
     Path(scratch).mkdir(parents=True, exist_ok=True)

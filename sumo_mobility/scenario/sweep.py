@@ -31,20 +31,17 @@ import json
 import os
 from dataclasses import dataclass, fields
 from pathlib import Path
+from typing import Any
 
 from . import scenario_file as scn
+from . import schema
 from .scenario_file import ScenarioError
+from .schema import HEARTBEAT_S, STALL_MIN_S, STALL_S  # noqa: F401  (declared with the keys)
 
-SWEEP_KEYS = ("name", "base", "set", "grid", "variants", "batch")
-VARIANT_KEYS = ("name", "scenario", "set")
-BATCH_KEYS = {"timeout_s": float, "stall_s": float}
-#: a batch run whose process shows no sign of life for this long is killed [s]: its worker
-#: beats every HEARTBEAT_S, and SUMO holds the interpreter through each of its calls, so a
-#: SUMO stuck in one call stops the beat; one call (loading a network, one step) of the
-#: largest shipped scenario takes under 3 s here, so 300 s leaves a large margin
-STALL_S = 300.0
-HEARTBEAT_S = 2.0  # how often a batch run's process touches its heartbeat [s]
-STALL_MIN_S = 2 * HEARTBEAT_S
+#: the keys of a sweep file, of a variant and of [batch] (:data:`.schema.SWEEP` declares them)
+SWEEP_KEYS = tuple(f.name for f in schema.SWEEP.root.fields)
+VARIANT_KEYS = tuple(f.name for f in schema.SWEEP.field("variants").fields)
+BATCH_KEYS = {f.name: float for f in schema.SWEEP.field("batch").fields}
 #: a batch runs without Rerun logs unless the sweep asks for them
 BATCH_DEFAULTS = (("rerun.mode", "off"),)
 
@@ -90,12 +87,10 @@ class Sweep:
 
 def _is_table_setting(key: str) -> bool:
     """Settings whose value is itself a table (``iri.override``, ``vehicle.overrides``...)."""
-    parts = key.split(".")
-    spec = scn.SCHEMA.get(parts[0])
-    return len(parts) == 2 and isinstance(spec, dict) and spec.get(parts[1]) is dict
+    return schema.is_table_setting(key)
 
 
-def _flatten(table: dict, prefix: str = "") -> list:
+def _flatten(table: dict, prefix: str = "") -> list[tuple[str, Any]]:
     """Nested TOML tables → dotted keys, down to a setting; a table-valued setting keeps
     its table (merged into the base's, so edge ids with dots in them survive)."""
     out = []
@@ -109,15 +104,7 @@ def _flatten(table: dict, prefix: str = "") -> list:
 
 
 def _check_key(key: str, src, where: str) -> None:
-    parts = key.split(".")
-    spec = scn.SCHEMA.get(parts[0])
-    if spec is None or (isinstance(spec, dict) and (len(parts) < 2 or parts[1] not in spec)):
-        known = [f"{s}.{k}" for s, sub in scn.SCHEMA.items() if isinstance(sub, dict)
-                 for k in sub] + [s for s, sub in scn.SCHEMA.items() if not isinstance(sub, dict)]
-        import difflib
-        hint = difflib.get_close_matches(key, known, n=1)
-        also = f" (did you mean {hint[0]!r}?)" if hint else ""
-        raise ScenarioError(f"{src}: {where}: {key!r} is not a scenario setting{also}")
+    schema.check_setting(key, src, where)
 
 
 def file_sha256(path: Path, cache: dict) -> str:
@@ -178,12 +165,6 @@ def _variants(raw: dict, src, base: Path) -> list:
     out, seen = [], set()
     for i, v in enumerate(items):
         where = f"variants[{i}]"
-        if not isinstance(v, dict):
-            raise ScenarioError(f"{src}: {where} must be a table, got {v!r}")
-        bad = sorted(set(v) - set(VARIANT_KEYS))
-        if bad:
-            raise ScenarioError(f"{src}: {where}: unknown key(s) {bad}; known: "
-                                f"{list(VARIANT_KEYS)}")
         name = str(v.get("name", f"variant{i}"))
         if name in seen:
             raise ScenarioError(f"{src}: {where}: variant name {name!r} used twice")
@@ -211,18 +192,13 @@ def from_dict(raw: dict, src: Path, set_values=(), share_duplicates: bool = Fals
     Two variants that resolve to the same scenario are an error, unless
     ``share_duplicates``: then they share one run (``Sweep.members`` lists both)."""
     src = Path(src)
-    bad = sorted(set(raw) - set(SWEEP_KEYS))
-    if bad:
-        raise ScenarioError(f"{src}: unknown key(s) {bad}; a sweep has {list(SWEEP_KEYS)}")
+    schema.SWEEP.validate(raw, src)  # every key and type; the values are checked below
     if "base" not in raw:
         raise ScenarioError(f"{src}: needs 'base', the scenario file the runs start from")
     base = (src.parent / raw["base"]).resolve()
     if not base.is_file():
         raise ScenarioError(f"{src}: base: file {raw['base']!r} not found (looked at {base})")
     batch = raw.get("batch") or {}
-    bad = sorted(set(batch) - set(BATCH_KEYS))
-    if bad:
-        raise ScenarioError(f"{src}: batch: unknown key(s) {bad}; known: {list(BATCH_KEYS)}")
     for key in BATCH_KEYS:
         v = batch.get(key)
         if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float))
@@ -245,7 +221,10 @@ def from_dict(raw: dict, src: Path, set_values=(), share_duplicates: bool = Fals
     varied = list(grid_keys)
     for _, _, changes in variants:
         varied += [k for k, _ in changes if k not in varied]
-    runs, ids, cache, members = [], {}, {}, []
+    runs: list[RunSpec] = []
+    ids: dict[str, str] = {}
+    cache: dict = {}
+    members: list[tuple] = []
     for (vname, vbase, vchanges), point in itertools.product(variants, points):
         overrides = tuple(BATCH_DEFAULTS) + tuple(common) + tuple(vchanges) \
             + tuple(point.items()) + tuple(set_values)

@@ -33,21 +33,20 @@ import pandas as pd
 
 from .. import network
 from ..scenario import scenario_file as scn
+from ..scenario import schema
 from ..scenario import sweep as swp
 from ..scenario.scenario_file import ScenarioError
-from ..simulation import trips
+from ..simulation import net_arrays, trips
 
 BASE = "base"
 PACKAGE = "package"
-KEYS = {"name", "base", "seeds", "set", "period", "money", "fuel", "budget", "min_bcr",
-        "only_significant", "treatments", "batch"}
-PERIOD_KEYS = {"hours", "per_year"}
-MONEY_KEYS = {"currency", "value_of_time_per_vehicle_h", "value_of_time_per_vehicle_h_by_type",
-              "fuel_price_per_l", "discount_rate", "service_life_years"}
-FUEL_KEYS = {"nchrp720_adjustment", "percent_per_m_per_km", "percent_per_m_per_km_by_type",
-             "reference_iri_m_per_km"}
-TREATMENT_KEYS = {"name", "edges", "corridor", "street", "iri_after_m_per_km", "cost",
-                  "service_life_years"}
+#: the keys of a study file and of its tables (:data:`schema.PRIORITIZE` declares them all,
+#: with their types, units, defaults and meanings, and checks them)
+KEYS = {f.name for f in schema.PRIORITIZE.root.fields}
+PERIOD_KEYS = {f.name for f in schema.PRIORITIZE.field("period").fields}
+MONEY_KEYS = {f.name for f in schema.PRIORITIZE.field("money").fields}
+FUEL_KEYS = {f.name for f in schema.PRIORITIZE.field("fuel").fields}
+TREATMENT_KEYS = {f.name for f in schema.PRIORITIZE.field("treatments").fields}
 
 
 @dataclass(frozen=True)
@@ -119,9 +118,7 @@ class Study:
 def scenario_iri(s: scn.Scenario) -> tuple[pd.DataFrame, pd.Series]:
     """The network's edge table and the IRI a run of ``s`` drives on, by edge id."""
     edges = network.edge_table(s.net)
-    return edges, network.resolve_iri(edges, s.net, csv=s.iri_csv, override=dict(s.iri_override),
-                                      default=s.iri_default_m_per_km, scale=s.iri_scale,
-                              uniform=s.iri_uniform_m_per_km)
+    return edges, net_arrays.scenario_iri(s, edges, s.net)
 
 
 def _err(src, where, msg) -> ScenarioError:
@@ -156,14 +153,9 @@ def _flag(v, src, where) -> bool:
     return v
 
 
-def _table(raw, key, allowed, src) -> dict:
-    t = raw.get(key) or {}
-    if not isinstance(t, dict):
-        raise _err(src, key, f"must be a table, got {t!r}")
-    bad = sorted(set(t) - allowed)
-    if bad:
-        raise _err(src, key, f"unknown key(s) {bad}; known: {sorted(allowed)}")
-    return t
+def _table(raw, key, src) -> dict:
+    """A table of the study file (its keys and types checked by the schema), or {}."""
+    return raw.get(key) or {}
 
 
 def _types_map(t, key, src, types, low) -> tuple:
@@ -202,12 +194,7 @@ def _edges_of(t: dict, i: int, src, base: scn.Scenario, edges: pd.DataFrame) -> 
 
 
 def _treatment(t, i, src, base, edges, iri, scale, life) -> Treatment:
-    if not isinstance(t, dict):
-        raise _err(src, f"treatments[{i}]", f"must be a table, got {t!r}")
-    where = f"treatments[{i}] {t.get('name', '')!r}"
-    bad = sorted(set(t) - TREATMENT_KEYS)
-    if bad:
-        raise _err(src, where, f"unknown key(s) {bad}; known: {sorted(TREATMENT_KEYS)}")
+    where = f"treatments[{i}] {t.get('name', '')!r}"  # a table of known keys (the schema)
     for k in ("name", "iri_after_m_per_km", "cost"):
         if k not in t:
             raise _err(src, where, f"needs {k!r}")
@@ -233,9 +220,7 @@ def load(path, set_values=(), seeds=None) -> Study:
     ``set_values`` change the base scenario, ``seeds`` replace the file's seeds."""
     src = Path(path)
     raw = scn.read_toml(src, "study")
-    bad = sorted(set(raw) - KEYS)
-    if bad:
-        raise ScenarioError(f"{src}: unknown key(s) {bad}; a study has {sorted(KEYS)}")
+    schema.PRIORITIZE.validate(raw, src)  # every key and type; the values are checked below
     if "base" not in raw:
         raise ScenarioError(f"{src}: needs 'base', the scenario of today's network")
     base_path = (src.parent / raw["base"]).resolve()
@@ -245,9 +230,9 @@ def load(path, set_values=(), seeds=None) -> Study:
     if not (isinstance(seeds, list) and seeds and all(isinstance(x, int) for x in seeds)
             and len(set(seeds)) == len(seeds)):
         raise _err(src, "seeds", f"must be a list of distinct integers, got {seeds!r}")
-    period = _table(raw, "period", PERIOD_KEYS, src)
-    money_t = _table(raw, "money", MONEY_KEYS, src)
-    fuel_t = _table(raw, "fuel", FUEL_KEYS, src)
+    period = _table(raw, "period", src)
+    money_t = _table(raw, "money", src)
+    fuel_t = _table(raw, "fuel", src)
     types = trips.vtype_ids([*base.routes, *base.additional])
     money = Money(
         currency=str(money_t.get("currency", "EUR")),

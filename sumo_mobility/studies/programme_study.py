@@ -24,8 +24,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import os
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,6 +34,7 @@ from ..errors import SumoMobilityError
 from ..maintenance import programme as pg
 from ..maintenance import road_user_cost as ruc
 from ..scenario import scenario_file as scn
+from ..scenario import schema
 from . import cost_runs as cr
 from .prioritize import _number, scenario_iri
 
@@ -48,13 +47,12 @@ LANE_WIDTH_M = 3.5
 #: the relative change of each sensitivity parameter, down and up
 SENSITIVITY_STEP = 0.20
 
-KEYS = {"name", "base", "set", "seeds", "levels", "period_yr", "discount_rate",
-        "traffic_growth_per_yr", "carry_over", "budget_per_yr", "budgets", "max_poor_share",
-        "min_bcr", "max_works", "check_years", "periods_per_year", "routine_cost_per_lane_km_yr",
-        "deterioration", "money", "treatments", "sections", "sections_from", "conflicts"}
-TREATMENT_KEYS = {"name", "unit_cost_per_m2", "iri_after_m_per_km", "service_life_yr"}
-SECTION_KEYS = {"name", "edges", "width_m"}
-MONEY_KEYS = {"currency", "value_of_time_scale", "fuel_price_per_l"}
+#: the keys of a programme study file and of its tables (:data:`schema.PROGRAMME` declares
+#: them all, with their types, units, defaults and meanings, and checks them)
+KEYS = {f.name for f in schema.PROGRAMME.root.fields}
+TREATMENT_KEYS = {f.name for f in schema.PROGRAMME.field("treatments").fields}
+SECTION_KEYS = {f.name for f in schema.PROGRAMME.field("sections").fields}
+MONEY_KEYS = {f.name for f in schema.PROGRAMME.field("money").fields}
 
 
 class ProgrammeStudyError(SumoMobilityError, ValueError):
@@ -146,13 +144,10 @@ def _treatments(raw, src) -> tuple:
                                       "iri_after_m_per_km, service_life_yr)")
     out = []
     for i, t in enumerate(items):
-        where = f"treatments[{i}] {t.get('name', '') if isinstance(t, dict) else ''!r}"
-        if not isinstance(t, dict):
-            raise _err(src, where, f"must be a table, got {t!r}")
-        bad = sorted(set(t) - TREATMENT_KEYS)
+        where = f"treatments[{i}] {t.get('name', '')!r}"  # known keys (the schema checked)
         missing = sorted(TREATMENT_KEYS - set(t))
-        if bad or missing:
-            raise _err(src, where, f"unknown key(s) {bad}" if bad else f"needs {missing}")
+        if missing:
+            raise _err(src, where, f"needs {missing}")
         cost = _num(t["unit_cost_per_m2"], src, f"{where}.unit_cost_per_m2", low=0,
                     strict=True, why="a treatment's cost per m² of carriageway, > 0")
         after = _num(t["iri_after_m_per_km"], src, f"{where}.iri_after_m_per_km", low=0,
@@ -176,11 +171,8 @@ def _section_specs(raw, src) -> list:
         out = []
         for i, s in enumerate(items):
             where = f"sections[{i}] {s.get('name', '') if isinstance(s, dict) else ''!r}"
-            if not isinstance(s, dict) or "name" not in s:
+            if "name" not in s:  # a table of known keys: the schema checked it
                 raise _err(src, where, f"must be a table with name and edges, got {s!r}")
-            bad = sorted(set(s) - SECTION_KEYS)
-            if bad:
-                raise _err(src, where, f"unknown key(s) {bad}; known: {sorted(SECTION_KEYS)}")
             edges = s.get("edges")
             if not isinstance(edges, list) or not edges:
                 raise _err(src, f"{where}.edges", f"a section needs at least one edge, got "
@@ -267,10 +259,7 @@ def _budgets(raw, src, n: int) -> dict:
 
 
 def _unit(raw, src) -> ruc.UnitCosts:
-    m = raw.get("money") or {}
-    bad = sorted(set(m) - MONEY_KEYS)
-    if bad:
-        raise _err(src, "money", f"unknown key(s) {bad}; known: {sorted(MONEY_KEYS)}")
+    m = raw.get("money") or {}  # its keys and types checked by the schema
     unit = ruc.UnitCosts()
     scale = _num(m.get("value_of_time_scale", 1.0), src, "money.value_of_time_scale", low=0)
     fuel = _num(m.get("fuel_price_per_l", unit.fuel_price_per_l), src,
@@ -293,9 +282,7 @@ def load(path, set_values=()) -> ProgrammeStudy:
     raw = scn.read_toml(src, "programme study")
     for key, value in set_values:
         scn._apply_set(raw, key, value, src)
-    bad = sorted(set(raw) - KEYS)
-    if bad:
-        raise _err(src, "", f"unknown key(s) {bad}; a programme study has {sorted(KEYS)}")
+    schema.PROGRAMME.validate(raw, src, ProgrammeStudyError)  # every key and type
     if "base" not in raw:
         raise _err(src, "base", "needs base = the scenario of today's network")
     base = (src.parent / raw["base"]).resolve()
@@ -499,23 +486,6 @@ def run(path, out=None, set_values=(), jobs=None) -> StudyRun:
     return dataclasses.replace(partial, files=files, wall_s=time.perf_counter() - t0)
 
 
-# -- atomic writes ------------------------------------------------------------------------
-
-def write_atomically(path: Path, write) -> Path:
-    """``write(tmp_path)`` then os.replace onto ``path``: a reader never sees half a file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
-
-
 __all__ = ["FLEXIBLE_RATE_PER_YR", "LANE_WIDTH_M", "ProgrammeStudy", "ProgrammeStudyError",
            "StudyRun", "StudySection", "fixed_npv", "load", "programme_of", "run", "scale_vot",
-           "sensitivity", "solve", "state_in_year", "within_budgets", "write_atomically"]
+           "sensitivity", "solve", "state_in_year", "within_budgets"]
