@@ -135,6 +135,11 @@ def test_every_shipped_file_validates_against_its_json_schema_and_the_schema(pat
     kind = kind_of(path)
     assert errors(json_schema(kind), raw) == []
     kind.validate(raw, path)  # and the loaders' own key/type layer
+    try:
+        import jsonschema  # a second opinion where it is installed
+    except ImportError:
+        return
+    jsonschema.validate(raw, json_schema(kind))
 
 
 def test_the_json_schema_validator_here_is_not_vacuous():
