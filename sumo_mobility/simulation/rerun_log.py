@@ -49,6 +49,7 @@ from ..scenario.rerun_options import (  # noqa: F401  (re-exported: the options 
     RerunOptions,
     viewer_endpoint,
 )
+from .paths import portable_path  # noqa: F401  (re-exported)
 
 log = logging.getLogger(__name__)
 
@@ -109,23 +110,6 @@ def speed_colors(speed: np.ndarray) -> np.ndarray:
     s = np.clip(np.asarray(speed, float) / SPEED_SCALE_M_S, 0.0, 1.0)[:, None]
     slow, fast = np.array([30, 40, 140.0]), np.array([255, 230, 40.0])
     return (slow + s * (fast - slow)).astype(np.uint8)
-
-
-def portable_path(path, base: Path | None) -> str:
-    """``path`` as a recording shows it, never as this machine's absolute path: relative to
-    ``base`` (the scenario file's folder) when the two share a folder below the root
-    (``../networks/x.net.xml``, as the scenario file names it), else under the user's home
-    as ``~/...``, else by its name alone (where it lies on this machine tells the reader of
-    a recording nothing)."""
-    p = Path(os.path.abspath(os.path.expanduser(str(path))))
-    if base is not None:
-        b = Path(os.path.abspath(base))
-        if os.path.commonpath([p, b]) != p.anchor:
-            return Path(os.path.relpath(p, b)).as_posix()
-    home = Path.home()
-    if p == home or home in p.parents:
-        return "~/" + p.relative_to(home).as_posix()
-    return p.name
 
 
 def portable(value, base: Path | None, run_dir: Path | None = None):

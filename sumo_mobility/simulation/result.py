@@ -32,9 +32,11 @@ class RunStats(Mapping):
     commands_sent: int = 0  #: setSpeed and setSpeedFactor calls sent [-]
     start_s: float | None = None  #: wall time to start SUMO (load network and demand) [s]
     wall_s: float | None = None  #: wall time of the whole run [s]
-    #: the SUMO command line, paths relative to the run folder
+    #: the SUMO command line; the run's own files relative to the run folder, its inputs
+    #: relative to the scenario file's folder (else ``~/...``): see ``paths.portable_path``
     sumo_command: list | None = None
-    #: every option SUMO reports for the run (the config's, ours and RECORDED_OPTIONS)
+    #: every option SUMO reports for the run (the config's, ours and RECORDED_OPTIONS),
+    #: paths as in ``sumo_command``
     sumo_options: dict | None = None
     versions: dict | None = None  #: the packages that made the result, and SUMO's own
     sumo_warnings: int | None = None  #: warning lines in SUMO's log (None: no log)

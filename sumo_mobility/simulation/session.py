@@ -30,6 +30,7 @@ from . import net_arrays, outputs, sumo_command, trips
 from .controller import Controller
 from .errors import SimulationError
 from .fleet import PAPER, Fleet
+from .paths import portable_command
 from .result import RunResult, RunStats, StepCommands
 
 __all__ = ["GuiOptions", "Observer", "RunResult", "Session", "SimulationError", "StepCommands"]
@@ -194,8 +195,9 @@ class Session:
             except Exception:  # an option this SUMO can't report (gui-only ones)
                 continue
         where, st = self._where(), self.stats
-        st.sumo_command = sumo_command.relative_paths(self.cmd, where)
-        st.sumo_options = {k: sumo_command.relative_paths([v], where)[0]
+        base = Path(self.s.source).parent if self.s.source else None
+        st.sumo_command = portable_command(self.cmd, where, base)
+        st.sumo_options = {k: portable_command([v], where, base)[0]
                            for k, v in effective.items()}
         st.seed = int(effective["seed"]) if "seed" in effective else self.s.seed
         st.versions = {**provenance.versions(), "sumo_reported": self.lib.getVersion()[1]}

@@ -3,7 +3,6 @@ the scenario sets, with every output sent to the run folder under its own name."
 
 from __future__ import annotations
 
-import os
 import subprocess
 import tempfile
 from pathlib import Path
@@ -76,16 +75,6 @@ def gui_command(s: Scenario, cmd: list[str], where: Path, iri: pd.Series,
         opts["delay"] = repr(float(delay_ms))
     head = [network.sumo_binary("sumo-gui")] + (cmd[1:3] if cmd[1:2] == ["-c"] else [])
     return head + sumocfg.command(opts)
-
-
-def relative_paths(cmd: list[str], folder: Path) -> list[str]:
-    """The command with absolute paths written relative to ``folder``."""
-    def rel(token: str) -> str:
-        parts = token.split(",")
-        if not all(p.startswith("/") for p in parts):
-            return token
-        return ",".join(os.path.relpath(p, folder) for p in parts)
-    return [rel(t) for t in cmd]
 
 
 def sumo_says(cmd: list[str]) -> str:

@@ -44,7 +44,8 @@ def _edge_file(out_dir: Path, vtype: str) -> Path:
 
 def sumo_args(out_dir: Path, route_files, begin_s: float, end_s: float) -> tuple[list, Path]:
     """SUMO options for these outputs, and the additional file they need (written now; the
-    caller adds it to the run's other additional files)."""
+    caller adds it to the run's other additional files).  It names its outputs relative to
+    itself (SUMO reads them so), so that it still holds once the run folder is moved."""
     types = vtype_ids(route_files)
     # one interval over the run; with no end set, SUMO's default: the whole simulation
     period = "" if end_s is None else f' period="{max(end_s - begin_s, 1.0)!r}"'
@@ -52,7 +53,7 @@ def sumo_args(out_dir: Path, route_files, begin_s: float, end_s: float) -> tuple
     for vt in [ALL_TYPES] + types:
         only = "" if vt == ALL_TYPES else f" vTypes={quoteattr(vt)}"
         lines.append(f'    <edgeData id={quoteattr("fuel_" + vt)} type="emissions"'
-                     f'{period} file={quoteattr(str(_edge_file(out_dir, vt)))}'
+                     f'{period} file={quoteattr(_edge_file(out_dir, vt).name)}'
                      f'{only}/>')
     lines.append("</additional>")
     add = out_dir / "edge_fuel.add.xml"
