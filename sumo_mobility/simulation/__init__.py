@@ -10,6 +10,7 @@
 - :mod:`.result`, :mod:`.outputs`: the typed result and the files written from it;
 - :mod:`.trips`: SUMO's own trip outputs read back;
 - :mod:`.rerun_log`, :mod:`.gui`: Rerun recordings and sumo-gui;
+- :mod:`.paths`: paths as outputs and recordings show them (never absolute);
 - :mod:`.lockfile`: one run (or batch) per folder at a time;
 - :mod:`.runner`: ``sumo_mobility.run``, a scenario path or object in, a result out.
 """
