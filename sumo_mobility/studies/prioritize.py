@@ -94,21 +94,23 @@ class FuelAdjustment:
         return dict(self.by_type).get(vtype, self.percent_per_m_per_km)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Study:
-    name: str
-    source: Path
-    base: Path
-    base_set: tuple
-    seeds: tuple
-    period_h: float
-    periods_per_year: float
-    money: Money
-    fuel: FuelAdjustment
-    budget: float
-    treatments: tuple
-    timeout_s: float | None = None
-    min_bcr: float = 0.0  # a treatment below this benefit-cost ratio is never funded
+    """A prioritisation study file, as read (``docs/scenario-reference.md`` has its keys)."""
+
+    name: str  #: the study's name (its output folder's, by default)
+    source: Path  #: the study file
+    base: Path  #: the base scenario file every run starts from
+    base_set: tuple  #: ``key=value`` changes applied to the base, as (key, value) pairs
+    seeds: tuple  #: the seeds each variant runs with
+    period_h: float  #: hours of demand the base scenario simulates [h]
+    periods_per_year: float  #: such periods in a year [1/year]
+    money: Money  #: values of time and fuel, discount rate, life
+    fuel: FuelAdjustment  #: the fuel rise with roughness SUMO's model lacks
+    budget: float  #: the money to spend, in the study's currency
+    treatments: tuple  #: the candidate treatments (``Treatment``)
+    timeout_s: float | None = None  #: a run's time limit [s] (None: none)
+    min_bcr: float = 0.0  #: a treatment below this benefit-cost ratio is never funded [-]
     #: fund only treatments whose benefit's 95 % interval across seeds lies above zero
     only_significant: bool = True
 
@@ -274,17 +276,20 @@ def load(path, set_values=(), seeds=None) -> Study:
         raise ScenarioError(f"{src}: treatment names must be distinct and not "
                             f"{BASE!r}/{PACKAGE!r}: {dup or [BASE, PACKAGE]}")
     batch = raw.get("batch") or {}
-    return Study(str(raw.get("name", src.stem)), src, base_path, base_set, tuple(seeds),
-                 _number(period.get("hours", 1.0), src, "period.hours", low=0, strict=True,
+    return Study(
+        name=str(raw.get("name", src.stem)), source=src, base=base_path, base_set=base_set,
+        seeds=tuple(seeds),
+        period_h=_number(period.get("hours", 1.0), src, "period.hours", low=0, strict=True,
                          why="the hours of demand the base scenario simulates (1.0 for a "
                              "peak hour)"),
-                 _number(period.get("per_year", 1.0), src, "period.per_year", low=0,
-                         strict=True,
-                         why="how many such periods a year has (500 for 2 peak hours on 250 "
-                             "working days); 0 makes every benefit, present value and BCR 0"),
-                 money, fuel, budget, tuple(ts), batch.get("timeout_s"),
-                 _number(raw.get("min_bcr", 0.0), src, "min_bcr"),
-                 _flag(raw.get("only_significant", True), src, "only_significant"))
+        periods_per_year=_number(
+            period.get("per_year", 1.0), src, "period.per_year", low=0, strict=True,
+            why="how many such periods a year has (500 for 2 peak hours on 250 working "
+                "days); 0 makes every benefit, present value and BCR 0"),
+        money=money, fuel=fuel, budget=budget, treatments=tuple(ts),
+        timeout_s=batch.get("timeout_s"),
+        min_bcr=_number(raw.get("min_bcr", 0.0), src, "min_bcr"),
+        only_significant=_flag(raw.get("only_significant", True), src, "only_significant"))
 
 
 # -- the runs --------------------------------------------------------------------------------

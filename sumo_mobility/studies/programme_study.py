@@ -1,8 +1,8 @@
 """A multi-year works programme study, from a TOML file to an agency's reports.
 
-:mod:`sumo_mobility.maintenance.programme` chooses the programme and :mod:`sumo_mobility.studies.cost_runs`
-draws the road-user cost curves; this module joins them for a network and writes what an
-agency reads.  The order matters because the simulation is the slow part:
+:mod:`sumo_mobility.maintenance.programme` chooses the programme and
+:mod:`sumo_mobility.studies.cost_runs` draws the road-user cost curves; this module joins them
+for a network and writes what an agency reads.  The order matters because the simulation is the slow part:
 
 1. the study file is read and checked against the base scenario's network *before* any
    run, so bad input costs nothing (each error names the file, the entry and the value);
@@ -450,16 +450,22 @@ def sensitivity(st: ProgrammeStudy, curves: ruc.Curves,
 
 @dataclass(frozen=True, eq=False)
 class StudyRun:
-    study: ProgrammeStudy
+    """A programme study's result (its report is in ``out_dir``)."""
+
+    study: ProgrammeStudy  #: the study file, as read
+    #: the chosen programme: per section its strategy, costs and benefits (present values in
+    #: the study's currency), NPV, BCR [-], EIRR [1/year], and the budgets used per year
     result: pg.ProgrammeResult
-    curves: ruc.Curves
-    checks: tuple
+    curves: ruc.Curves  #: road-user cost per edge and class as a function of IRI [m/km]
+    checks: tuple  #: the curves' prediction against direct runs, per network state
+    #: per state against today: simulated and predicted change of road-user cost
     changes: pd.DataFrame
+    #: the programme's NPV under changed inputs (discount rate, value of time, growth...)
     sensitivity: pd.DataFrame
-    runs: dict
-    out_dir: Path
-    files: tuple
-    wall_s: float
+    runs: dict  #: simulation runs made and resumed, per batch [-]
+    out_dir: Path  #: the study folder: levels/, states/, the report
+    files: tuple  #: the report's files
+    wall_s: float  #: wall time of the whole study [s]
 
 
 def run(path, out=None, set_values=(), jobs=None) -> StudyRun:
