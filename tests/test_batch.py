@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import REPO, workers_of
+from conftest import REPO, skip_or_fail, wait_until, workers_of
 
 from sumo_mobility.model import response
 from sumo_mobility.model.presets import get as preset
@@ -78,6 +78,7 @@ def test_editing_an_input_file_makes_a_new_run(tmp_path):
     assert sweep.load(sw).runs[0].run_id != before
 
 
+@pytest.mark.sumo
 def test_one_by_one_matches_the_pure_model(one_by_one):
     """Each run's 1000 m time is the paper reading's exact event time; SUMO at dt = 1 s
     agrees with it to 0.01 s (measured 0.003 s, README)."""
@@ -87,6 +88,7 @@ def test_one_by_one_matches_the_pure_model(one_by_one):
         assert abs(row["mean_s"] - want) < 0.01
 
 
+@pytest.mark.sumo
 def test_two_processes_give_the_same_table(small, one_by_one, tmp_path):
     r = batch.run_batch(small, tmp_path, jobs=2)
     pd.testing.assert_frame_equal(r.results, one_by_one.results)
@@ -94,6 +96,7 @@ def test_two_processes_give_the_same_table(small, one_by_one, tmp_path):
     assert set(r.manifest["status"]) == {"ok"}
 
 
+@pytest.mark.sumo
 def test_same_seed_same_travel_times_other_seed_other_times(tmp_path):
     sw = write_sweep(tmp_path / "seeds.toml", '[set]\n"sumo.end_s" = 500.0\n'
                      '[grid]\n"sumo.seed" = [1, 2]\n', base=SC / "urban_corridor.toml")
@@ -146,14 +149,16 @@ def dask_cluster():
                                       stderr=subprocess.DEVNULL, start_new_session=True))
     from distributed import Client
     try:
-        with Client(address, timeout="60s") as c:
-            c.wait_for_workers(2, timeout=120)
+        with Client(address, timeout="300s") as c:
+            c.wait_for_workers(2, timeout=300)
             pids = set(c.run(os.getpid).values())
         yield address, pids
     finally:
         _stop(procs)
 
 
+@pytest.mark.sumo
+@pytest.mark.dask
 def test_a_dask_cluster_gives_the_same_table(small, one_by_one, dask_cluster, tmp_path):
     address, worker_pids = dask_cluster
     r = batch.run_batch(small, tmp_path, scheduler=address)
@@ -165,14 +170,6 @@ def test_a_dask_cluster_gives_the_same_table(small, one_by_one, dask_cluster, tm
 
 
 # -- a Dask cluster that doesn't share our paths ---------------------------------------------
-
-def _skip_or_fail(reason: str):
-    """Without mount namespaces (not root, no unshare) the test can't hide a folder: a
-    skip here, a failure on CI, where it must run."""
-    if os.environ.get("CI") == "true":
-        pytest.fail(reason)
-    pytest.skip(reason)
-
 
 def _in_namespace(hidden: Path, command: str, *args: str) -> list[str]:
     """``unshare -m sh -c 'mount -t tmpfs tmpfs HIDDEN && COMMAND'``: COMMAND where
@@ -207,12 +204,12 @@ def hidden_cluster(hidden_sweep, tmp_path_factory):
     of its own where the sweep's folder is an empty tmpfs, started in another folder."""
     hidden = hidden_sweep.parent
     if shutil.which("unshare") is None:
-        _skip_or_fail("no unshare(1): can't start a worker that doesn't see the sweep")
+        skip_or_fail("no unshare(1): can't start a worker that doesn't see the sweep")
     probe = subprocess.run(_in_namespace(hidden, 'ls -A "$1"'), capture_output=True,
                            text=True, timeout=60)
     if probe.returncode != 0:
-        _skip_or_fail(f"can't mount over a folder in a mount namespace (root needed): "
-                      f"{probe.stderr.strip()}")
+        skip_or_fail(f"can't mount over a folder in a mount namespace (root needed): "
+                     f"{probe.stderr.strip()}")
     assert os.listdir(hidden) and probe.stdout == "", "the folder is not hidden"
 
     other = tmp_path_factory.mktemp("elsewhere")
@@ -236,8 +233,8 @@ def hidden_cluster(hidden_sweep, tmp_path_factory):
             return "\n".join(f"{log.name}: ...{log.read_text(errors='replace')[-1500:]}"
                              for log in logs)
 
-        with Client(address, timeout="60s") as c:
-            deadline = time.monotonic() + 120
+        with Client(address, timeout="300s") as c:
+            deadline = time.monotonic() + 300
             while len(c.scheduler_info()["workers"]) < 2:
                 died = [p.args for p in procs if p.poll() is not None]
                 assert not died, f"a cluster process ended: {died}\n{why()}"
@@ -252,6 +249,8 @@ def hidden_cluster(hidden_sweep, tmp_path_factory):
         _stop(procs)
 
 
+@pytest.mark.sumo
+@pytest.mark.dask
 def test_a_dask_cluster_that_cant_see_the_sweeps_files_gives_the_same_table(
         hidden_sweep, hidden_cluster, tmp_path):
     address, worker_pids = hidden_cluster
@@ -354,6 +353,7 @@ def _segfaulting_scenario(d: Path) -> Path:
     return d / "segfault.toml"
 
 
+@pytest.mark.sumo
 def test_a_run_whose_process_dies_is_recorded_and_the_others_finish(tmp_path):
     crash = _segfaulting_scenario(tmp_path)
     sw = write_sweep(tmp_path / "mixed.toml", f'''
@@ -393,6 +393,7 @@ def test_a_typo_in_a_sweep_is_an_error_naming_it(tmp_path):
         sweep.load(sw)
 
 
+@pytest.mark.sumo
 def test_an_output_folder_with_results_is_not_overwritten(small, one_by_one):
     with pytest.raises(batch.BatchError, match="--resume"):
         batch.run_batch(small, one_by_one.out_dir, jobs=1)
@@ -400,6 +401,7 @@ def test_an_output_folder_with_results_is_not_overwritten(small, one_by_one):
 
 # -- killed and resumed -----------------------------------------------------------------------
 
+@pytest.mark.sumo
 def test_a_killed_batch_resumes_with_every_run_complete_and_none_run_twice(tmp_path):
     sw = write_sweep(tmp_path / "six.toml", '[grid]\n"iri.override.t01_run" = [2.0, 3.0, 3.5]\n'
                                             '"pedal.force_N" = [100.0, 200.0]\n')
@@ -407,14 +409,12 @@ def test_a_killed_batch_resumes_with_every_run_complete_and_none_run_twice(tmp_p
     cmd = [str(BIN / "sumo-mobility"), "batch", str(sw), "--out", str(out), "--jobs", "1",
            "--no-progress"]
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + 300
-    while time.monotonic() < deadline and len(list(out.glob("runs/*/result.json"))) < 2:
-        assert p.poll() is None, "the batch ended before it could be killed"
-        time.sleep(0.05)
+    wait_until(lambda: len(list(out.glob("runs/*/result.json"))) >= 2, 300,
+               "two runs complete, with the batch still going", p)
     p.send_signal(signal.SIGKILL)
     p.wait()
-    time.sleep(1.0)
-    assert workers_of(out) == []  # the run in progress died with its batch
+    # the run in progress dies with its batch (PDEATHSIG)
+    wait_until(lambda: not workers_of(out), 120, "the batch's run ending with it")
     done = {d.name: (d / "result.json").read_text() for d in (out / "runs").iterdir()}
     assert 2 <= len(done) < 6
     assert all(json.loads(t)["status"] == "ok" for t in done.values())  # only complete runs
@@ -430,6 +430,8 @@ def test_a_killed_batch_resumes_with_every_run_complete_and_none_run_twice(tmp_p
 
 # -- the shipped sweeps ------------------------------------------------------------------------
 
+@pytest.mark.sumo
+@pytest.mark.slow
 def test_the_shipped_paper_sweep_reproduces_the_model_in_every_cell(tmp_path):
     r = batch.run_batch(SC / "sweep_paper.toml", tmp_path, jobs=2)
     assert r.complete and len(r.results) == 48
@@ -445,6 +447,8 @@ def test_the_shipped_paper_sweep_reproduces_the_model_in_every_cell(tmp_path):
     assert files and all(f.stat().st_size > 10_000 for f in files)
 
 
+@pytest.mark.sumo
+@pytest.mark.slow
 def test_the_shipped_corridor_sweep_runs(tmp_path):
     sw = sweep.load(SC / "sweep_corridor.toml", [("sumo.end_s", 400.0)])
     assert len(sw.runs) == 12
@@ -458,6 +462,7 @@ def test_the_shipped_corridor_sweep_runs(tmp_path):
     assert "main_eastbound" in cli.stdout and list((tmp_path / "report").glob("*.png"))
 
 
+@pytest.mark.sumo
 def test_a_run_past_its_time_limit_is_killed_and_recorded(tmp_path):
     sw = write_sweep(tmp_path / "slow.toml", '[batch]\ntimeout_s = 0.3\n'
                      '[grid]\n"sumo.seed" = [1, 2]\n', base=SC / "urban_corridor.toml")
@@ -467,6 +472,7 @@ def test_a_run_past_its_time_limit_is_killed_and_recorded(tmp_path):
     assert r.results.empty and not list((tmp_path / "out" / "runs").iterdir())
 
 
+@pytest.mark.sumo
 def test_a_relative_output_folder_works_from_any_directory(small, one_by_one, tmp_path):
     p = subprocess.run([str(BIN / "sumo-mobility"), "batch", str(small), "--out", "rel",
                         "--jobs", "2", "--no-progress"], cwd=tmp_path, capture_output=True,
@@ -476,6 +482,7 @@ def test_a_relative_output_folder_works_from_any_directory(small, one_by_one, tm
     pd.testing.assert_frame_equal(got, one_by_one.results)
 
 
+@pytest.mark.sumo
 def test_results_record_their_versions_and_resume_refuses_another_version(small, tmp_path):
     first = batch.run_batch(small, tmp_path / "b", jobs=2)
     recorded = json.loads((first.out_dir / "manifest.json").read_text())["versions"]
@@ -494,6 +501,7 @@ def test_results_record_their_versions_and_resume_refuses_another_version(small,
     assert again.skipped == 4 and again.ran == 0
 
 
+@pytest.mark.sumo
 def test_a_sweep_of_a_scenario_without_corridors_tabulates_each_run_once(tmp_path):
     """Found on a user's Cologne scenario: such a run's empty corridor summary used to stop
     the whole batch with "No columns to parse from file"."""

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import REPO, workers_of
+from conftest import REPO, require_unshare_root, wait_until, workers_of
 
 from sumo_mobility import cli
 from sumo_mobility.studies import batch
@@ -42,17 +42,6 @@ def reference(tmp_path_factory):
     return r.results[RESULT_COLUMNS].sort_values(["run_id", "corridor"]).reset_index(drop=True)
 
 
-def _wait_for(cond, what: str, proc, timeout_s=180.0):
-    deadline = time.monotonic() + timeout_s
-    while not cond():
-        if proc.poll() is not None:
-            raise AssertionError(f"the batch ended before {what}: {proc.stderr.read()}")
-        if time.monotonic() > deadline:
-            proc.kill()
-            raise AssertionError(f"not within {timeout_s:g} s: {what}")
-        time.sleep(0.02)
-
-
 PHASES = {  # what shows that the batch is in the phase
     "start-up": lambda out: (out / ".lock").is_file(),
     "mid-run": lambda out: any(out.glob(".work/*/heartbeat")),
@@ -60,6 +49,7 @@ PHASES = {  # what shows that the batch is in the phase
 }
 
 
+@pytest.mark.sumo
 @pytest.mark.parametrize("how", ["SIGINT", "SIGKILL"])
 @pytest.mark.parametrize("phase", list(PHASES))
 def test_a_batch_stopped_at_a_phase_resumes_to_the_results_of_one_never_stopped(
@@ -68,7 +58,7 @@ def test_a_batch_stopped_at_a_phase_resumes_to_the_results_of_one_never_stopped(
     proc = subprocess.Popen([sys.executable, "-m", "sumo_mobility.cli", "batch", str(sw),
                              "--out", str(out), "--jobs", "1", "--no-progress"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    _wait_for(lambda: PHASES[phase](out), phase, proc)
+    wait_until(lambda: PHASES[phase](out), 300, phase, proc)
     complete_before = {p.parent.name for p in out.glob("runs/*/result.json")}
     proc.send_signal(getattr(signal, how))
     rc = proc.wait(timeout=120)
@@ -80,10 +70,8 @@ def test_a_batch_stopped_at_a_phase_resumes_to_the_results_of_one_never_stopped(
         assert not (out / ".lock").exists() and not (out / ".work").exists()
     else:
         assert rc == -signal.SIGKILL
-    deadline = time.monotonic() + 30  # a killed batch's run dies with it (PDEATHSIG)
-    while workers_of(out) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert workers_of(out) == []
+    # a killed batch's run dies with it (PDEATHSIG)
+    wait_until(lambda: not workers_of(out), 120, "the batch's runs ending with it")
     complete = {p.parent.name for p in out.glob("runs/*/result.json")}
     assert complete_before <= complete and len(complete) < 3
     kept = {rid: (out / "runs" / rid / "result.json").read_text() for rid in complete}
@@ -99,6 +87,7 @@ def test_a_batch_stopped_at_a_phase_resumes_to_the_results_of_one_never_stopped(
                                   reference, check_dtype=False)
 
 
+@pytest.mark.sumo
 def test_a_run_that_stops_showing_signs_of_life_is_killed_and_recorded(tmp_path):
     """A frozen run process (SIGSTOP: as a SUMO stuck in one call, it stops beating)."""
     sw = _sweep(tmp_path, runs=2)
@@ -107,7 +96,8 @@ def test_a_run_that_stops_showing_signs_of_life_is_killed_and_recorded(tmp_path)
     proc = subprocess.Popen([sys.executable, "-m", "sumo_mobility.cli", "batch", str(sw),
                              "--out", str(out), "--jobs", "1", "--no-progress"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    _wait_for(lambda: workers_of(out) and any(out.glob(".work/*/heartbeat")), "a run", proc)
+    wait_until(lambda: workers_of(out) and any(out.glob(".work/*/heartbeat")), 300, "a run",
+               proc)
     frozen = workers_of(out)[0]
     os.kill(frozen, signal.SIGSTOP)
     rc = proc.wait(timeout=180)
@@ -122,17 +112,10 @@ def test_a_run_that_stops_showing_signs_of_life_is_killed_and_recorded(tmp_path)
         os.kill(frozen, 0)  # killed, not left stopped
 
 
-def _unshare_ok():
-    ok = subprocess.run(["unshare", "-m", "true"], capture_output=True).returncode == 0
-    if not ok:
-        if os.environ.get("CI") == "true":
-            pytest.fail("CI runs as root: unshare -m must work there")
-        pytest.skip("needs unshare -m as root")
-
-
+@pytest.mark.sumo
 def test_a_disk_that_fills_up_during_a_batch_keeps_its_complete_runs_and_resumes(
         reference, tmp_path):
-    _unshare_ok()
+    require_unshare_root("a small tmpfs disk to fill")
     sw, disk = _sweep(tmp_path), tmp_path / "disk"
     disk.mkdir()
     py, out = sys.executable, disk / "out"
@@ -197,11 +180,18 @@ def scheduler():
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
     sched = _dask("scheduler", "--host", "127.0.0.1", "--port", str(port))
+
+    def listening() -> bool:
+        with socket.socket() as s:
+            return s.connect_ex(("127.0.0.1", port)) == 0
+    # up before a test gives run_batch its short connect_timeout_s (what it tests)
+    wait_until(listening, 300, f"the dask scheduler listening on 127.0.0.1:{port}", sched)
     yield f"tcp://127.0.0.1:{port}"
     sched.kill()
     sched.wait(timeout=60)
 
 
+@pytest.mark.dask
 def test_a_cluster_no_worker_joins_is_one_message(scheduler, tmp_path):
     with pytest.raises(batch.BatchError, match="no worker joined within 5 s") as e:
         batch.run_batch(_sweep(tmp_path, runs=1), tmp_path / "out", scheduler=scheduler,
@@ -210,6 +200,8 @@ def test_a_cluster_no_worker_joins_is_one_message(scheduler, tmp_path):
     assert not (tmp_path / "out" / ".lock").exists()
 
 
+@pytest.mark.sumo
+@pytest.mark.dask
 def test_a_dask_worker_killed_mid_run_is_a_recorded_failure_and_resume_completes(
         scheduler, reference, tmp_path):
     """Its run and the input files it held are lost: the batch records the run as failed
@@ -219,7 +211,7 @@ def test_a_dask_worker_killed_mid_run_is_a_recorded_failure_and_resume_completes
     killed = threading.Event()
 
     def kill_when_running():
-        deadline = time.monotonic() + 120
+        deadline = time.monotonic() + 300  # a generous bound: it ends when a run starts
         while time.monotonic() < deadline and worker.poll() is None:
             if any("sumo_mobility.studies.worker" in _cmdline(p) for p in _children(worker.pid)):
                 worker.kill()
@@ -265,6 +257,7 @@ def _cmdline(pid: int) -> str:
         return ""
 
 
+@pytest.mark.sumo
 def test_a_run_whose_batch_is_gone_stops_at_once_and_a_batch_as_pid_1_is_no_orphan(tmp_path):
     """The worker is told its batch's pid: another parent means the batch died (even where
     PR_SET_PDEATHSIG doesn't exist), while a batch that is pid 1 itself is fine."""

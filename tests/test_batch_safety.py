@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import REPO
+from conftest import REPO, skip_or_fail, wait_until
 
 from sumo_mobility import cli
 from sumo_mobility.scenario import ScenarioError
@@ -29,23 +29,6 @@ CLI = str(BIN / "sumo-mobility")
 def write_sweep(path: Path, body: str, base: Path = SC / "paper_track.toml") -> Path:
     path.write_text(f'name = "{path.stem}"\nbase = "{base.as_posix()}"\n' + body)
     return path
-
-
-def _skip_or_fail(reason: str):
-    """A skip here, a failure on CI, where the test must run."""
-    if os.environ.get("CI") == "true":
-        pytest.fail(reason)
-    pytest.skip(reason)
-
-
-def _wait_for(cond, proc: subprocess.Popen, what: str, timeout_s: float = 120.0) -> None:
-    deadline = time.monotonic() + timeout_s
-    while not cond():
-        if proc.poll() is not None:
-            out, err = proc.communicate()
-            pytest.fail(f"the batch ended (status {proc.returncode}) before {what}:\n{err}")
-        assert time.monotonic() < deadline, f"not within {timeout_s:g} s: {what}"
-        time.sleep(0.02)
 
 
 def _dead_pid() -> int:
@@ -72,6 +55,7 @@ def one_run(tmp_path_factory):
 
 # -- the lock -----------------------------------------------------------------------------------
 
+@pytest.mark.sumo
 def test_a_second_batch_into_a_busy_folder_is_refused_and_the_first_completes(tmp_path):
     sw = write_sweep(tmp_path / "busy.toml", '[set]\n"sumo.end_s" = 900.0\n'
                      '[grid]\n"sumo.seed" = [1, 2, 3]\n', base=SC / "urban_corridor.toml")
@@ -80,8 +64,8 @@ def test_a_second_batch_into_a_busy_folder_is_refused_and_the_first_completes(tm
     first = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         # the lock held and a run in progress in .work/ (which a second batch used to clear)
-        _wait_for(lambda: (out / ".lock").is_file() and (out / ".work").is_dir()
-                  and any((out / ".work").iterdir()), first, "a run is in progress")
+        wait_until(lambda: (out / ".lock").is_file() and (out / ".work").is_dir()
+                   and any((out / ".work").iterdir()), 300, "a run is in progress", first)
         holder = json.loads((out / ".lock").read_text())
         assert holder["pid"] == first.pid and holder["host"] == socket.gethostname()
         assert holder["started"]
@@ -106,6 +90,7 @@ def test_a_second_batch_into_a_busy_folder_is_refused_and_the_first_completes(tm
     assert not (out / ".lock").exists() and not (out / ".work").exists()
 
 
+@pytest.mark.sumo
 def test_a_stale_lock_of_a_dead_process_is_taken_over(one_run, tmp_path, caplog):
     out = tmp_path / "out"
     lock = _write_lock(out, pid=_dead_pid())
@@ -116,6 +101,7 @@ def test_a_stale_lock_of_a_dead_process_is_taken_over(one_run, tmp_path, caplog)
     assert "took over a stale lock" in caplog.text and "is gone" in caplog.text
 
 
+@pytest.mark.sumo
 def test_an_unreadable_lock_is_refused_while_young_and_taken_over_when_old(one_run, tmp_path):
     out = tmp_path / "out"
     out.mkdir()
@@ -143,6 +129,7 @@ def test_a_lock_of_another_host_is_never_taken_over(one_run, tmp_path):
     assert lock.read_text() == before and not (out / "runs").exists()
 
 
+@pytest.mark.sumo
 def test_the_lock_is_let_go_of_when_a_batch_fails(one_run, tmp_path):
     out = tmp_path / "out"
     assert batch.run_batch(one_run, out, jobs=1).complete
@@ -188,12 +175,12 @@ def read_only(tmp_path):
     d.mkdir()
     mount = 'mount --bind "$1" "$1" && mount -o remount,ro,bind "$1" "$1"'
     if shutil.which("unshare") is None:
-        _skip_or_fail("no unshare(1): can't make a read-only folder")
+        skip_or_fail("no unshare(1): can't make a read-only folder")
     probe = subprocess.run(["unshare", "-m", "sh", "-c", f'{mount} && ! touch "$1/x"', "sh",
                             str(d)], capture_output=True, text=True, timeout=60)
     if probe.returncode != 0:
-        _skip_or_fail(f"can't bind-mount a folder read-only in a mount namespace (root "
-                      f"needed): {probe.stderr.strip()}")
+        skip_or_fail(f"can't bind-mount a folder read-only in a mount namespace (root "
+                     f"needed): {probe.stderr.strip()}")
 
     def run(*args: str) -> subprocess.CompletedProcess:
         return subprocess.run(["unshare", "-m", "sh", "-c", f'{mount} && shift && exec "$@"',

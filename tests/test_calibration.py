@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from sumo_mobility.model import presets
-from sumo_mobility.paper import calibration
+from sumo_mobility.paper import calibration as calibration_module
 from sumo_mobility.paper.calibration import BOUNDS
 
 
@@ -52,9 +52,21 @@ def test_cells_faster_than_47_m_s_allow_are_flagged(calibration):
     assert np.array_equal(~rows["feasible_at_47"].to_numpy(), fast.to_numpy())
 
 
-def test_fit_on_full_table_is_available(paper_tables):
-    fit = calibration.fit_reading("distance", 88.5, paper_tables.table2, fit_on="full")
-    assert fit.rms_log_error_full is not None
+def test_fit_on_full_table_is_the_better_fit_there(paper_tables, calibration):
+    """A fit to all 48 cells does at least as well on them as the fit to the 12 diagonal
+    cells does, and no better on the diagonal; each error is the RMS of its cells' logs."""
+    k = calibration.static_gain
+    full = calibration_module.fit_reading("distance", k, paper_tables.table2, fit_on="full")
+    diag = next(r for r in calibration.readings if r.name == "distance")
+    assert len(full.rows) == len(paper_tables.table2) == 48
+    err = np.log(full.rows["model_s"] / full.rows["paper_s"])
+    assert np.isfinite(full.rms_log_error_full) and full.rms_log_error_full > 0
+    assert full.rms_log_error_full == pytest.approx(float(np.sqrt(np.mean(err ** 2))), rel=1e-12)
+    on_diag = err[full.rows["is_diagonal"]]
+    assert full.rms_log_error_diagonal == pytest.approx(float(np.sqrt(np.mean(on_diag ** 2))),
+                                                        rel=1e-12)
+    assert full.rms_log_error_full <= diag.rms_log_error_full
+    assert diag.rms_log_error_diagonal <= full.rms_log_error_diagonal
 
 
 def test_missing_tables_are_a_clear_error(tmp_path):

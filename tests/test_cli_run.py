@@ -1,4 +1,5 @@
 import pandas as pd
+import pytest
 from conftest import REPO, SHARED
 
 from sumo_mobility import network
@@ -7,6 +8,7 @@ from sumo_mobility.cli import main
 COLOGNE = SHARED / "data" / "resco_cologne3" / "cologne3.net.xml"
 
 
+@pytest.mark.sumo
 def test_run_paper_1000m_prints_the_comparison_and_writes_tables(tmp_path, capsys):
     assert main(["run", str(REPO / "scenarios" / "paper_1000m.toml"), "--out", str(tmp_path),
                  "--no-progress", "--set", "sumo.step_length_s=0.5"]) == 0

@@ -2,9 +2,12 @@
 traversals cut short by teleports, arrivals and the end of the run."""
 
 import pandas as pd
+import pytest
 from conftest import REPO
 
 from sumo_mobility import scenario, simulation
+
+pytestmark = pytest.mark.sumo
 
 NET = REPO / "networks" / "iri_test_road" / "iri_test_road.net.xml"
 

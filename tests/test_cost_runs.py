@@ -28,6 +28,7 @@ def done(tmp_path_factory):
     return out, cr.study(BASE, out, _states(), LEVELS, SEEDS, SET)
 
 
+@pytest.mark.sumo
 def test_curves_and_the_check_on_two_states(done):
     _, st = done
     assert st.curves.levels_m_per_km == LEVELS
@@ -61,6 +62,7 @@ def test_curves_and_the_check_on_two_states(done):
         cr.changes_table(st.checks, "nope")
 
 
+@pytest.mark.sumo
 def test_resume_reruns_nothing_and_the_flag_follows_the_threshold(done):
     out, _ = done
     again = cr.study(BASE, out, _states(), LEVELS, SEEDS, SET)
@@ -94,6 +96,7 @@ def test_bad_input_is_refused_before_any_run(tmp_path):
     assert not (tmp_path / "runs").exists()
 
 
+@pytest.mark.sumo
 def test_two_names_for_one_state_are_simulated_once(tmp_path):
     """A programme without works in year 0: its year-0 state is today's.  The batch
     refuses a sweep that repeats a run, so the study used to stop there."""

@@ -4,7 +4,10 @@ import re
 import subprocess
 import sys
 
+import pytest
 from conftest import REPO
+
+pytestmark = pytest.mark.sumo
 
 
 def test_the_signal_example_drives_signals_beside_the_controller():

@@ -5,15 +5,13 @@ no traceback, and the output folder as it was.  Run alone with ``pytest -m fault
 import hashlib
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
-from conftest import REPO
+from conftest import REPO, require_unshare_root, wait_until
 
 from sumo_mobility import cli, simulation
 from sumo_mobility.simulation import run_folder
@@ -182,6 +180,7 @@ def _results(folder: Path) -> dict:
     return h
 
 
+@pytest.mark.sumo
 @pytest.mark.parametrize("case,changes,extra,words", SCENARIO_CASES,
                          ids=[c[0] for c in SCENARIO_CASES])
 def test_a_bad_scenario_is_one_clear_message(case, changes, extra, words, good_out, tmp_path,
@@ -208,6 +207,7 @@ def test_a_bad_scenario_is_one_clear_message(case, changes, extra, words, good_o
            else next(w for w in words if "." in w), words, good_out, before)
 
 
+@pytest.mark.sumo
 @pytest.mark.parametrize("argv,words", [
     (["run", "{ok}", "--rerun-every", "0"], ["--rerun-every", ">= 1"]),
     (["batch", "{sweep}", "--jobs", "0"], ["--jobs", ">= 1"]),
@@ -222,6 +222,7 @@ def test_bad_flags_are_refused_by_name(argv, words, good_out, capsys):
     assert all(w in err for w in words) and "Traceback" not in err
 
 
+@pytest.mark.sumo
 def test_other_bad_command_lines(good_out, tmp_path, capsys):
     ok = good_out.parent / "ok.toml"
     before = _results(good_out)
@@ -267,17 +268,7 @@ def _long_scenario(d: Path) -> Path:
     return d / "long.toml"
 
 
-def _wait_for(cond, what: str, proc, timeout=120.0):
-    deadline = time.monotonic() + timeout
-    while not cond():
-        if proc.poll() is not None:
-            raise AssertionError(f"the run ended before {what}: {proc.stderr.read()}")
-        if time.monotonic() > deadline:
-            proc.kill()
-            raise AssertionError(f"timed out waiting for {what}")
-        time.sleep(0.02)
-
-
+@pytest.mark.sumo
 @pytest.mark.parametrize("how,phase", [
     ("SIGINT", "start-up"), ("SIGINT", "mid-run"), ("SIGTERM", "mid-run"),
     ("SIGKILL", "mid-run"),
@@ -298,10 +289,11 @@ def test_a_run_stopped_at_a_phase_leaves_the_earlier_results_and_runs_again(how,
     def partial():
         return next(iter(tmp_path.glob(".out.partial-*")), None)
     if phase == "start-up":
-        _wait_for(lambda: (tmp_path / ".out.lock").exists(), "its lock", proc)
+        wait_until(lambda: (tmp_path / ".out.lock").exists(), 300, "its lock", proc)
     else:  # the recording grows as the simulation goes: it is under way
-        _wait_for(lambda: partial() is not None and (partial() / "long.rrd").exists()
-                  and (partial() / "long.rrd").stat().st_size > 200_000, "SUMO running", proc)
+        wait_until(lambda: partial() is not None and (partial() / "long.rrd").exists()
+                   and (partial() / "long.rrd").stat().st_size > 200_000, 300, "SUMO running",
+                   proc)
     proc.send_signal(getattr(signal, how))
     rc = proc.wait(timeout=120)
     err = proc.stderr.read()
@@ -348,6 +340,7 @@ def test_ctrl_c_inside_an_extension_module_still_exits_130(tmp_path):
     assert "interrupted (Ctrl-C)" in run.stderr and "Traceback" not in run.stderr
 
 
+@pytest.mark.sumo
 def test_a_run_killed_between_its_two_renames_is_recovered(tmp_path):
     """The one moment of a run's swap that isn't atomic: the earlier folder moved aside,
     the new one not yet in place.  The next run puts the earlier results back first."""
@@ -364,16 +357,9 @@ def test_a_run_killed_between_its_two_renames_is_recovered(tmp_path):
     assert not (tmp_path / ".out.previous").exists()
 
 
-def _unshare_ok() -> bool:
-    if shutil.which("unshare") is None or os.geteuid() != 0:
-        if os.environ.get("CI") == "true":
-            pytest.fail("CI must be able to use unshare -m as root")
-        pytest.skip("needs unshare -m as root")
-    return True
-
-
+@pytest.mark.sumo
 def test_a_full_disk_during_a_run_is_one_message_and_no_half_written_folder(tmp_path):
-    _unshare_ok()
+    require_unshare_root("a small tmpfs disk to fill")
     scen = _long_scenario(tmp_path)
     disk = tmp_path / "disk"
     disk.mkdir()

@@ -1,43 +1,50 @@
 """sumo-gui under Xvfb: a real window, the same controller through TraCI, a real screenshot."""
 
 import os
-import shutil
 import subprocess
-import time
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import REPO
+from conftest import REPO, require_tool, skip_or_fail, wait_until
 from matplotlib.colors import rgb_to_hsv
 from matplotlib.image import imread
 
-from sumo_mobility import cli, scenario, simulation
+from sumo_mobility import cli, network, scenario, simulation
 from sumo_mobility.simulation import gui
 
 SC = REPO / "scenarios"
 NET = REPO / "networks" / "urban_corridor" / "urban_corridor.net.xml"
 
 
+def _sumo_gui_starts() -> None:
+    """sumo-gui can start here: it links OpenGL libraries (libgl1, libglu1-mesa) that a
+    machine without a desktop may not have; a skip saying so, a failure under CI."""
+    exe = network.sumo_binary("sumo-gui")
+    probe = subprocess.run([exe, "--version"], capture_output=True, text=True, timeout=300)
+    if probe.returncode != 0:
+        skip_or_fail(f"sumo-gui does not start ({probe.stderr.strip()[-300:]}): install "
+                     "libgl1 libglu1-mesa libgl1-mesa-dri (.ci/run does)")
+
+
 @pytest.fixture(scope="module")
 def display():
     """An X display of our own: Xvfb, ready when its socket exists."""
-    xvfb = shutil.which("Xvfb")
-    if xvfb is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("CI must provide Xvfb (.ci/run installs it)")
-        pytest.skip("sumo-gui needs a display: install Xvfb (apt-get install xvfb)")
+    xvfb = require_tool("Xvfb", "sumo-gui needs a display: apt-get install xvfb")
+    _sumo_gui_starts()
     number = next(n for n in range(90, 200) if not Path(f"/tmp/.X11-unix/X{n}").exists()
                   and not Path(f"/tmp/.X{n}-lock").exists())
     proc = subprocess.Popen([xvfb, f":{number}", "-screen", "0", "1400x900x24", "-nolisten",
-                             "tcp"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    deadline = time.monotonic() + 30
-    while not Path(f"/tmp/.X11-unix/X{number}").exists():
-        if proc.poll() is not None or time.monotonic() > deadline:
-            proc.kill()
-            pytest.fail(f"Xvfb :{number} did not start: {proc.stderr.read().decode()[-500:]}")
-        time.sleep(0.05)
+                             "tcp"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)
+    try:
+        wait_until(lambda: Path(f"/tmp/.X11-unix/X{number}").exists(), 120,
+                   f"Xvfb :{number} listening", proc)
+    except BaseException:
+        proc.kill()
+        proc.wait()
+        raise
     old = os.environ.get("DISPLAY")
     os.environ["DISPLAY"] = f":{number}"
     yield f":{number}"
@@ -46,7 +53,7 @@ def display():
     else:
         os.environ["DISPLAY"] = old
     proc.terminate()
-    proc.wait(timeout=30)
+    proc.wait(timeout=120)
 
 
 #: hue bands of the IRI scale (green good, yellow fair, red poor), in matplotlib's 0..1 hues
@@ -63,6 +70,8 @@ def _shares(png: Path) -> dict:
             for name, (lo, hi) in HUES.items()}
 
 
+@pytest.mark.gui
+@pytest.mark.sumo
 def test_a_run_in_sumo_gui_is_the_libsumo_run_and_shows_the_iri(display, tmp_path):
     s = scenario.with_changes(scenario.load(SC / "urban_corridor.toml", [("rerun.mode", "off")]),
                               end_s=420.0)
@@ -87,6 +96,8 @@ def test_a_run_in_sumo_gui_is_the_libsumo_run_and_shows_the_iri(display, tmp_pat
     assert 'edgeParam="iri"' in settings and "by speed" in settings
 
 
+@pytest.mark.gui
+@pytest.mark.sumo
 def test_iri_show_gui_colours_a_network_by_iri(display, tmp_path):
     shot = tmp_path / "net.png"
     assert cli.main(["iri", "show", str(NET), "--gui", "--screenshot", str(shot)]) == 0

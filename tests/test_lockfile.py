@@ -10,7 +10,7 @@ import sys
 import time
 
 import pytest
-from conftest import REPO
+from conftest import REPO, wait_until
 
 from sumo_mobility import cli
 from sumo_mobility.simulation import lockfile
@@ -73,29 +73,30 @@ def test_stale_locks_are_taken_over_and_only_those(content, age_s, taken, tmp_pa
         assert path.exists()
 
 
-def _contend(folder: str, barrier, wins) -> None:
-    barrier.wait(timeout=60)
+def _contend(folder: str, start, tried, wins) -> None:
+    start.wait(timeout=300)
     lock = lockfile.LockFile(os.path.join(folder, ".out.lock"), what="run", place=folder,
                              fix="give another --out")
     try:
         lock.acquire()
     except lockfile.LockError:
+        tried.wait(timeout=300)
         return
     wins.put(os.getpid())
-    time.sleep(1.0)  # hold it while the others try
+    tried.wait(timeout=300)  # hold it until every other process has tried
 
 
 def test_of_many_processes_taking_over_one_stale_lock_exactly_one_wins(tmp_path):
     (tmp_path / ".out.lock").write_text(json.dumps(
         {"pid": _dead_pid(), "host": socket.gethostname(), "started": "x"}))
     ctx = multiprocessing.get_context("fork")
-    barrier, wins = ctx.Barrier(8), ctx.Queue()
-    procs = [ctx.Process(target=_contend, args=(str(tmp_path), barrier, wins))
+    start, tried, wins = ctx.Barrier(8), ctx.Barrier(8), ctx.Queue()
+    procs = [ctx.Process(target=_contend, args=(str(tmp_path), start, tried, wins))
              for _ in range(8)]
     for p in procs:
         p.start()
     for p in procs:
-        p.join(timeout=60)
+        p.join(timeout=300)
         assert p.exitcode == 0
     winners = []
     while not wins.empty():
@@ -103,6 +104,7 @@ def test_of_many_processes_taking_over_one_stale_lock_exactly_one_wins(tmp_path)
     assert len(winners) == 1
 
 
+@pytest.mark.sumo
 def test_two_runs_into_one_out_the_second_is_refused(tmp_path, capsys):
     scen = tmp_path / "long.toml"
     scen.write_text(
@@ -114,10 +116,8 @@ def test_two_runs_into_one_out_the_second_is_refused(tmp_path, capsys):
     first = subprocess.Popen([sys.executable, "-m", "sumo_mobility.cli", "run", str(scen),
                               "--out", str(out), "--no-progress"], stderr=subprocess.PIPE)
     try:
-        deadline = time.monotonic() + 120
-        while not any(tmp_path.glob(".out.partial-*")):
-            assert first.poll() is None and time.monotonic() < deadline, "the first run ended"
-            time.sleep(0.02)
+        wait_until(lambda: any(tmp_path.glob(".out.partial-*")), 300, "the first run under way",
+                   first)
         capsys.readouterr()
         rc = cli.main(["run", str(scen), "--out", str(out), "--no-progress"])
         err = capsys.readouterr().err

@@ -10,6 +10,8 @@ from conftest import REPO
 from sumo_mobility import scenario, simulation
 from sumo_mobility.model import vehicle_classes
 
+pytestmark = pytest.mark.sumo
+
 NET = REPO / "networks" / "iri_test_road" / "iri_test_road.net.xml"
 SC = REPO / "scenarios"
 

@@ -52,6 +52,7 @@ def row(r, name):
     return r.ranking.set_index("treatment").loc[name]
 
 
+@pytest.mark.sumo
 def test_a_treatment_that_changes_nothing_has_no_benefit_and_ranks_last(track):
     nothing = row(track, "nothing")
     # the same seed gives the same run: the benefit is zero, not just within the noise
@@ -60,12 +61,14 @@ def test_a_treatment_that_changes_nothing_has_no_benefit_and_ranks_last(track):
     assert len(positive) == 2 and nothing["rank"] > positive["rank"].max()
 
 
+@pytest.mark.sumo
 def test_a_treatment_on_edges_nobody_uses_has_no_benefit(track):
     unused = row(track, "unused track")
     assert unused["benefit"] == 0.0 and unused["fuel_l_saved"] == 0.0
     assert not unused["chosen"]
 
 
+@pytest.mark.sumo
 def test_benefits_rise_with_the_iri_reduction(track):
     half, full = row(track, "to 2.5"), row(track, "to 1.5")
     assert 0 < half["vehicle_hours_saved"] < full["vehicle_hours_saved"]
@@ -75,6 +78,7 @@ def test_benefits_rise_with_the_iri_reduction(track):
     assert full["fuel_l_saved"] < half["fuel_l_saved"] < 0
 
 
+@pytest.mark.sumo
 def test_the_package_is_within_budget_and_is_run_together(track):
     # "to 2.5" and "to 1.5" share their edge: one or the other; "to 1.5" gives more
     assert track.chosen == ["to 1.5"]
@@ -84,6 +88,7 @@ def test_the_package_is_within_budget_and_is_run_together(track):
     assert pk["benefit"] == pytest.approx(row(track, "to 1.5")["benefit"], rel=1e-12)
 
 
+@pytest.mark.sumo
 def test_money_follows_the_stated_formula(track):
     full = row(track, "to 1.5")
     st = track.study
@@ -96,10 +101,11 @@ def test_money_follows_the_stated_formula(track):
 
 def test_paired_benefits_by_type_and_fuel_price():
     """Per seed: (base - treated) hours by type times their values, plus fuel times price."""
-    st = pz.Study("s", REPO, REPO, (), (1, 2), 1.0, 10.0,
-                  pz.Money(value_of_time_per_vehicle_h=10.0, by_type=(("truck", 40.0),),
-                           fuel_price_per_l=2.0, discount_rate=0.0),
-                  pz.FuelAdjustment(), 100.0, ())
+    st = pz.Study(name="s", source=REPO, base=REPO, base_set=(), seeds=(1, 2), period_h=1.0,
+                  periods_per_year=10.0,
+                  money=pz.Money(value_of_time_per_vehicle_h=10.0, by_type=(("truck", 40.0),),
+                                 fuel_price_per_l=2.0, discount_rate=0.0),
+                  fuel=pz.FuelAdjustment(), budget=100.0, treatments=())
     m = pd.DataFrame([
         {"variant": "base", "seed": 1, "vehicle_hours": 3.0, "time_cost": 2 * 10 + 1 * 40,
          "fuel_l": 10.0},
@@ -119,6 +125,7 @@ def test_paired_benefits_by_type_and_fuel_price():
                                                          / np.sqrt(2), rel=1e-4)
 
 
+@pytest.mark.sumo
 def test_the_report_folder(track):
     d = track.out_dir / "report"
     for name in ("ranking.csv", "ranking.md", "summary.json", "benefit_cost.png",
@@ -158,11 +165,41 @@ def test_the_choice_never_exceeds_the_budget_and_is_the_best(seed):
     assert all(values[i] > 0 for i in got)
 
 
-def test_the_choice_with_many_candidates_stays_within_budget():
-    rng = np.random.default_rng(1)
+def _subset_sums(values, costs):
+    """The total value and cost of every subset of the items (2**n of each)."""
+    v, c = np.zeros(1), np.zeros(1)
+    for vi, ci in zip(values, costs):
+        v, c = np.concatenate([v, v + vi]), np.concatenate([c, c + ci])
+    return v, c
+
+
+def _brute_force_best(values, costs, budget) -> float:
+    """The best total value of any subset within ``budget``, by enumerating every subset:
+    all 2**40 of 40 items, as the pairs of a subset of each half (meet in the middle)."""
+    half = len(values) // 2
+    av, ac = _subset_sums(values[:half], costs[:half])
+    bv, bc = _subset_sums(values[half:], costs[half:])
+    order = np.argsort(bc, kind="stable")
+    bc, best_b = bc[order], np.maximum.accumulate(bv[order])  # best of the second half by cost
+    fits = ac <= budget
+    j = np.searchsorted(bc, budget - ac[fits], side="right") - 1  # >= 0: the empty subset
+    return float((av[fits] + best_b[j]).max())
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_the_choice_with_many_candidates_is_the_brute_force_best(seed):
+    """Over 20 candidates the package is chosen by dynamic programming over rounded costs:
+    it is still the best of all 2**40 subsets, and within the budget."""
+    rng = np.random.default_rng(seed)
     values, costs = rng.uniform(0, 10, 40), rng.uniform(1, 10, 40)
-    got = pz.choose(values, costs, 57.3)
-    assert costs[got].sum() <= 57.3 and values[got].sum() > 0
+    budget = 57.3
+    got = pz.choose(values, costs, budget)
+    assert len(got) == len(set(got)) and costs[got].sum() <= budget
+    assert values[got].sum() == pytest.approx(_brute_force_best(values, costs, budget),
+                                              rel=1e-12)
+    # conflicts among so many are refused, not silently ignored
+    with pytest.raises(ScenarioError, match="up to 20"):
+        pz.choose(values, costs, budget, [(0, 1)])
 
 
 # -- bad files ---------------------------------------------------------------------------------
@@ -197,6 +234,8 @@ def test_a_money_value_for_an_unknown_vehicle_type_is_named(tmp_path):
 
 # -- the shipped studies ------------------------------------------------------------------------
 
+@pytest.mark.sumo
+@pytest.mark.slow
 def test_the_shipped_urban_corridor_study_runs(tmp_path):
     r = study.run_study(SC / "prioritize_urban_corridor.toml", tmp_path, jobs=2,
                         set_values=[("sumo.end_s", 600.0)], seeds=[1, 2])
@@ -215,6 +254,7 @@ def test_the_shipped_bologna_study_is_valid():
     assert dict(st.money.by_type)["bus"] == 120.0
 
 
+@pytest.mark.sumo
 def test_trip_outputs_give_vehicle_hours_and_fuel_in_litres():
     from sumo_mobility import scenario, simulation
     s = scenario.load(SC / "urban_corridor.toml", [("sumo.end_s", 600.0),
@@ -234,6 +274,7 @@ def test_trip_outputs_give_vehicle_hours_and_fuel_in_litres():
     assert 0.8 * tbt["fuel_l"].sum() < every <= tbt["fuel_l"].sum() * 1.001
 
 
+@pytest.mark.sumo
 @pytest.mark.parametrize("key", ["output.trips", "output.vehroute_exit_times"])
 def test_our_outputs_replace_those_a_sumocfg_names(key, tmp_path):
     """The Bologna .sumocfg names its own tripinfo output; SUMO refuses an option given
@@ -243,8 +284,26 @@ def test_our_outputs_replace_those_a_sumocfg_names(key, tmp_path):
                                                     ("rerun.mode", "off")])
     r = simulation.run(s, tmp_path)
     assert r.stats["departed"] > 0
+    option, ours = {"output.trips": ("--tripinfo-output", "tripinfo.xml"),
+                    "output.vehroute_exit_times": ("--vehroute-output", "vehroutes.xml")}[key]
+    cmd = r.stats["sumo_command"]
+    assert cmd.count(option) == 1 and cmd[cmd.index(option) + 1].endswith(ours)  # ours only
     if key == "output.trips":
         assert (tmp_path / "tripinfo.xml").is_file() and len(r.tables["trips_by_type"])
+    else:  # every vehicle that departed, finished or not, with a time per edge it left
+        import sumolib
+        vehicles = list(sumolib.xml.parse(str(tmp_path / "vehroutes.xml"), "vehicle"))
+        assert len(vehicles) == r.stats["departed"]
+        left = 0
+        for v in vehicles:
+            edges, times = v.route[0].edges.split(), v.route[0].exitTimes.split()
+            assert len(times) == len(edges), v.id
+            done = [float(t) for t in times if t != "-1"]  # -1: not left by the end
+            assert times[:len(done)] == [t for t in times if t != "-1"], v.id  # edges in order
+            assert done == sorted(done), v.id
+            assert all(float(v.depart) <= t <= s.end_s for t in done), v.id
+            left += len(done)
+        assert left > 0
 
 
 def test_min_bcr_keeps_poor_treatments_out_of_the_package():
@@ -254,6 +313,7 @@ def test_min_bcr_keeps_poor_treatments_out_of_the_package():
     assert pz.choose(pz.package_values(ev, 1.0), ev["cost"], 250.0) == [0, 2]
 
 
+@pytest.mark.sumo
 def test_vehicle_hours_count_the_vehicles_still_waiting_to_enter():
     """Demand x 12: SUMO can't insert it all; the wait of those still outside counts."""
     from sumo_mobility import scenario, simulation

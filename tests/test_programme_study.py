@@ -65,6 +65,7 @@ def done(tmp_path_factory):
     return study, out
 
 
+@pytest.mark.sumo
 def test_outputs_exist_and_agree(done):
     _, out = done
     for f in ("programme.csv", "budget.csv", "condition.csv", "sections.csv", "check.csv",
@@ -105,6 +106,7 @@ def test_outputs_exist_and_agree(done):
     assert "NPV" in (out / "report.md").read_text()
 
 
+@pytest.mark.sumo
 def test_geojson_without_projection_says_so(done):
     _, out = done
     gj = json.loads((out / "sections.geojson").read_text())
@@ -128,6 +130,7 @@ def test_shapes_are_lon_lat_through_a_projection():
         assert 11.2 < lon < 11.5 and 44.4 < lat < 44.6  # Bologna
 
 
+@pytest.mark.sumo
 def test_resume_runs_nothing(done, capsys):
     study, out = done
     assert cli.main(["programme", str(study), "--out", str(out)]) == 0
@@ -136,6 +139,7 @@ def test_resume_runs_nothing(done, capsys):
     assert runs["levels_resumed"] == 3 and runs["states_resumed"] == 3
 
 
+@pytest.mark.sumo
 def test_unreachable_target_names_the_year(done, capsys):
     study, out = done  # the level runs resume; the error comes from the solve
     code = cli.main(["programme", str(study), "--out", str(out), "--set", "max_poor_share=0.0",

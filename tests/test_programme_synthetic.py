@@ -11,6 +11,8 @@ import pytest
 
 from sumo_mobility import cli
 
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]
+
 ROOT = Path(__file__).resolve().parent.parent
 STUDY = ROOT / "scenarios" / "programme_synthetic_grid.toml"
 

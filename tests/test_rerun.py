@@ -4,7 +4,7 @@ from collections import defaultdict
 
 import numpy as np
 import pytest
-from conftest import REPO
+from conftest import REPO, wait_until
 
 from sumo_mobility import network, scenario, simulation
 from sumo_mobility.scenario import with_changes
@@ -42,6 +42,7 @@ def corridor_log(tmp_path_factory):
     return r, read_rrd(r.files["rerun"]), running, commanded
 
 
+@pytest.mark.sumo
 def test_the_entities_are_there(corridor_log):
     r, log, _, _ = corridor_log
     for entity in ("/network/edges", "/network/legend/scale", "/network/iri_scale", "/vehicles",
@@ -52,6 +53,7 @@ def test_the_entities_are_there(corridor_log):
     assert "urban_corridor" in settings and "mass_kg" in settings
 
 
+@pytest.mark.sumo
 def test_the_network_has_one_strip_per_edge(corridor_log):
     r, log, _, _ = corridor_log
     static, batch = log["/network/edges"][0]
@@ -61,6 +63,7 @@ def test_the_network_has_one_strip_per_edge(corridor_log):
     assert len(batch["LineStrips2D:colors"][0]) == n_edges
 
 
+@pytest.mark.sumo
 def test_vehicle_points_equal_the_vehicles_sumo_had_running(corridor_log):
     _, log, running, _ = corridor_log
     points = {}
@@ -74,6 +77,7 @@ def test_vehicle_points_equal_the_vehicles_sumo_had_running(corridor_log):
         assert n == running[t], t
 
 
+@pytest.mark.sumo
 def test_each_point_carries_its_vehicles_id(corridor_log):
     _, log, _, commanded = corridor_log
     contexts = [b["AnnotationContext:context"][0][0] for static, b in log["/vehicles"]
@@ -90,6 +94,7 @@ def test_each_point_carries_its_vehicles_id(corridor_log):
         assert sorted(label[c] for c in classes) == sorted(running)
 
 
+@pytest.mark.sumo
 def test_the_time_range_matches_the_simulation(corridor_log):
     r, log, running, _ = corridor_log
     every = r.scenario.rerun.every_n_steps
@@ -105,6 +110,7 @@ def test_the_time_range_matches_the_simulation(corridor_log):
     assert max(series) <= max(running) and max(series) <= r.scenario.end_s
 
 
+@pytest.mark.sumo
 def test_a_logged_speed_series_is_the_speed_driven(corridor_log):
     _, log, _, commanded = corridor_log
     series = [e for e in log if e.startswith("/series/") and e.endswith("/speed_m_s")]
@@ -118,6 +124,7 @@ def test_a_logged_speed_series_is_the_speed_driven(corridor_log):
             assert v == pytest.approx(commanded[vid][t], abs=1e-9)
 
 
+@pytest.mark.sumo
 def test_traversals_are_logged_as_they_happen(corridor_log):
     r, log, _, _ = corridor_log
     east = r.travel_times[r.travel_times["corridor"] == "main_eastbound"]
@@ -127,12 +134,14 @@ def test_traversals_are_logged_as_they_happen(corridor_log):
     assert np.allclose([x for x, _ in logged], np.sort(east["exit_s"]), atol=1e-6)
 
 
+@pytest.mark.sumo
 def test_rerun_off_writes_no_rrd(tmp_path):
     s = scenario.load(SC / "paper_1000m.toml", [("rerun.mode", "off")])
     r = simulation.run(s, tmp_path)
     assert "rerun" not in r.files and not list(tmp_path.glob("*.rrd"))
 
 
+@pytest.mark.sumo
 def test_cadence_logs_every_nth_step(tmp_path):
     s = scenario.load(SC / "paper_1000m.toml", [("rerun.every_n_steps", 5)])
     r = simulation.run(s, tmp_path)
@@ -156,30 +165,28 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def _wait_listening(port: int, proc, timeout_s: float = 30.0) -> None:
+def _listening(port: int) -> bool:
     import socket
-    import time
-    t_end = time.monotonic() + timeout_s
-    while time.monotonic() < t_end:
-        assert proc.poll() is None, "rerun exited before it listened"
-        with socket.socket() as s:
-            if s.connect_ex(("127.0.0.1", port)) == 0:
-                return
-        time.sleep(0.2)
-    raise TimeoutError(f"rerun did not listen on 127.0.0.1:{port}")
+    with socket.socket() as s:
+        return s.connect_ex(("127.0.0.1", port)) == 0
 
 
-def _wait_until_written(path, timeout_s: float = 30.0) -> None:
-    """The proxy writes what it received on its own time: wait until the file stops growing."""
-    import time
-    last, stable, t_end = -1, 0, time.monotonic() + timeout_s
-    while time.monotonic() < t_end and stable < 3:
-        size = path.stat().st_size if path.exists() else -1
-        stable = stable + 1 if size == last and size > 0 else 0
-        last = size
-        time.sleep(0.3)
+def _vehicle_points(log) -> int:
+    return sum(len(p) for st, b in log["/vehicles"] if not st
+               for p in b.get("Points2D:positions", []))
 
 
+def _written_in_full(path, want) -> bool:
+    """The proxy writes what it received on its own time: true once the file it writes holds
+    the recording ``want`` (its entities and every vehicle point)."""
+    try:
+        got = read_rrd(path)
+    except Exception:  # not there yet, or its last chunk half written
+        return False
+    return set(got) == set(want) and _vehicle_points(got) == _vehicle_points(want)
+
+
+@pytest.mark.sumo
 def test_connect_streams_the_run_to_a_listening_rerun(tmp_path):
     """--rerun connect against a real `rerun --save` gRPC proxy on loopback: what it
     receives and writes is the same recording a local save gives."""
@@ -189,24 +196,25 @@ def test_connect_streams_the_run_to_a_listening_rerun(tmp_path):
     import subprocess
     import sys
     from pathlib import Path
+    saved = simulation.run(scenario.load(SC / "paper_1000m.toml"), tmp_path / "save")
+    want = read_rrd(saved.files["rerun"])
+    assert _vehicle_points(want) > 0
     exe = shutil.which("rerun") or str(Path(sys.executable).with_name("rerun"))
     port, received = _free_port(), tmp_path / "received.rrd"
     proc = subprocess.Popen([exe, "--save", str(received), "--port", str(port),
                              "--bind", "127.0.0.1"], start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        _wait_listening(port, proc)
+        # generous bounds: the waits end on their conditions, even on a busy 2-core machine
+        wait_until(lambda: _listening(port), 300, f"rerun listening on 127.0.0.1:{port}", proc)
         s = scenario.load(SC / "paper_1000m.toml", [
             ("rerun.mode", "connect"), ("rerun.address", f"rerun+http://127.0.0.1:{port}/proxy")])
         r = simulation.run(s, tmp_path / "connect")
         assert "rerun" not in r.files  # nothing saved locally
-        _wait_until_written(received)
+        wait_until(lambda: _written_in_full(received, want), 300,
+                   "the proxy wrote the whole recording it received", proc, interval_s=0.3)
     finally:
         os.killpg(proc.pid, signal.SIGINT)  # the launcher and the real binary
-        proc.wait(timeout=30)
-    saved = simulation.run(scenario.load(SC / "paper_1000m.toml"), tmp_path / "save")
-    got, want = read_rrd(received), read_rrd(saved.files["rerun"])
-    count = lambda log: sum(len(p) for st, b in log["/vehicles"] if not st
-                            for p in b.get("Points2D:positions", []))
-    assert count(want) > 0 and count(got) == count(want)
-    assert set(got) == set(want)
+        proc.wait(timeout=300)
+    got = read_rrd(received)
+    assert _vehicle_points(got) == _vehicle_points(want) and set(got) == set(want)

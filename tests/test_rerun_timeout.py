@@ -97,6 +97,7 @@ def test_connect_with_nothing_listening_is_one_clear_error_before_the_run(tmp_pa
     assert took < TIMEOUT_S + MARGIN_S
 
 
+@pytest.mark.sumo
 def test_an_unreachable_viewer_can_fall_back_to_a_rrd_in_the_run_folder(tmp_path):
     address, out = _address(_free_port()), tmp_path / "out"
     p, took = _python(f"""
@@ -121,8 +122,7 @@ def test_an_unreachable_viewer_can_fall_back_to_a_rrd_in_the_run_folder(tmp_path
     assert "/vehicles" in {c.entity_path for c in RrdReader(out / "paper_track.rrd").stream()}
 
 
-@pytest.mark.skipif("on_unreachable" not in scenario.SCHEMA["rerun"],
-                    reason="scenario.SCHEMA does not list rerun.on_unreachable yet (scenario.py)")
+@pytest.mark.sumo
 def test_the_fallback_is_chosen_on_the_command_line(tmp_path):
     out = tmp_path / "out"
     p, _ = _run(CLI + ["run", str(SC / "paper_track.toml"), "--no-progress",
@@ -133,6 +133,7 @@ def test_the_fallback_is_chosen_on_the_command_line(tmp_path):
     assert (out / "paper_track.rrd").stat().st_size > 0
 
 
+@pytest.mark.sumo
 def test_a_viewer_that_never_reads_does_not_hang_the_run(tmp_path):
     out = tmp_path / "out"
     bound = TIMEOUT_S + EXIT_GRACE_S + MARGIN_S

@@ -9,9 +9,11 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
-from conftest import REPO
+from conftest import REPO, require_unshare_root
 
 from sumo_mobility import cli, network, scenario, simulation
+
+pytestmark = pytest.mark.sumo
 
 BOLOGNA = REPO.parent / "shared" / "data" / "bologna_acosta"
 CORRIDOR_NET = REPO / "networks" / "urban_corridor" / "urban_corridor.net.xml"
@@ -42,6 +44,7 @@ def _plain_run(cfg, out, name="mine"):
     return simulation.run(scenario.with_changes(s, controller=False), out)
 
 
+@pytest.mark.slow
 def test_bologna_plain_is_sumo_c_exactly(tmp_path):
     copy = tmp_path / "copy"
     shutil.copytree(BOLOGNA, copy)
@@ -128,10 +131,7 @@ def test_scenario_and_sumo_args_set_options_over_the_config(tmp_path):
 
 
 def test_a_run_from_a_read_only_mount_writes_nothing_there(tmp_path):
-    if shutil.which("unshare") is None or os.geteuid() != 0:
-        if os.environ.get("CI") == "true":
-            pytest.fail("CI must be able to make a read-only bind mount (unshare -m, root)")
-        pytest.skip("needs unshare -m as root for a read-only bind mount")
+    require_unshare_root("a read-only bind mount")
     user = _user_folder(tmp_path)
     toml = user / "scenario.toml"
     toml.write_text('name = "ro"\n[sumo]\nconfig = "unusual.sumocfg"\nend_s = 600\n'
