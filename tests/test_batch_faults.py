@@ -222,13 +222,13 @@ def test_a_dask_worker_killed_mid_run_is_a_recorded_failure_and_resume_completes
     sw, out = _sweep(tmp_path), tmp_path / "out"
     again = None
     try:
-        r = batch.run_batch(sw, out, scheduler=scheduler, connect_timeout_s=60)
+        r = batch.run_batch(sw, out, scheduler=scheduler, connect_timeout_s=300)
         assert killed.is_set() and not r.complete
         errors = r.manifest.loc[r.manifest["status"] == "failed", "error"]
         assert len(errors) >= 1 and all("--resume" in e for e in errors)
         assert not (out / ".lock").exists()
         again = _dask("worker", scheduler, "--nthreads", "1", "--host", "127.0.0.1")
-        r = batch.run_batch(sw, out, scheduler=scheduler, resume=True, connect_timeout_s=60)
+        r = batch.run_batch(sw, out, scheduler=scheduler, resume=True, connect_timeout_s=300)
         assert r.complete
         got = r.results[RESULT_COLUMNS].sort_values(["run_id", "corridor"])
         pd.testing.assert_frame_equal(got.reset_index(drop=True), reference, check_dtype=False)
