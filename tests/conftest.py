@@ -24,20 +24,6 @@ SHARED = REPO.parent / "shared"
 #: markers that keep a test out of the quick tier
 HEAVY = ("sumo", "slow", "dask", "browser", "gui", "faults")
 
-#: markers of test modules (``file``) or tests (``file::name``) whose owners have yet to mark
-#: them themselves (issue 12), set here meanwhile so that the quick tier stays quick.  Remove
-#: an entry once the module or test carries its own marker.
-PENDING_MARKERS = {
-    "test_simulation.py": ("sumo",),
-    # the module's corridor_runs fixture (about 70 s) falls to the first of these that runs
-    **{f"test_simulation.py::{name}": ("slow",) for name in (
-        "test_urban_corridor_runs_clean", "test_same_scenario_and_seed_give_the_same_travel_times",
-        "test_resurfacing_the_worst_segments_shortens_corridor_times",
-        "test_plain_sumo_is_one_option_away_and_differs", "test_outputs_are_written",
-        "test_bologna_runs_to_completion_without_collisions")},
-}
-
-
 def in_ci() -> bool:
     """Under CI (``CI=true``) every tool is installed and every test must run."""
     return os.environ.get("CI") == "true"
@@ -91,12 +77,8 @@ def wait_until(predicate, timeout_s: float, what: str, proc: subprocess.Popen | 
 
 
 def pytest_collection_modifyitems(config, items):
+    """A test that carries none of the heavy markers is in the quick tier."""
     for item in items:
-        test = f"{item.path.name}::{getattr(item, 'originalname', item.name)}"
-        pending = PENDING_MARKERS.get(item.path.name, ()) + PENDING_MARKERS.get(test, ())
-        for name in pending:
-            if item.get_closest_marker(name) is None:
-                item.add_marker(name)
         if not any(item.get_closest_marker(m) for m in HEAVY):
             item.add_marker("quick")
 

@@ -14,6 +14,7 @@ from sumo_mobility.model.response import stepped_times
 from sumo_mobility.scenario import with_changes
 
 SC = REPO / "scenarios"
+pytestmark = pytest.mark.sumo
 
 
 def _run(path, out=None, **changes):
@@ -90,6 +91,7 @@ def corridor_runs(tmp_path_factory):
             "seed7": _run(SC / "urban_corridor.toml", d / "seed7", seed=7)}
 
 
+@pytest.mark.slow
 def test_urban_corridor_runs_clean(corridor_runs):
     for name, r in corridor_runs.items():
         st = r.stats
@@ -99,12 +101,14 @@ def test_urban_corridor_runs_clean(corridor_runs):
         assert (r.corridor_summary["count"] > 300).all()
 
 
+@pytest.mark.slow
 def test_same_scenario_and_seed_give_the_same_travel_times(corridor_runs):
     pd.testing.assert_frame_equal(corridor_runs["base"].travel_times,
                                   corridor_runs["again"].travel_times)
     assert not corridor_runs["base"].travel_times.equals(corridor_runs["seed7"].travel_times)
 
 
+@pytest.mark.slow
 def test_resurfacing_the_worst_segments_shortens_corridor_times(corridor_runs):
     base = corridor_runs["base"].corridor_summary.set_index("corridor")
     res = corridor_runs["resurfaced"].corridor_summary.set_index("corridor")
@@ -112,12 +116,14 @@ def test_resurfacing_the_worst_segments_shortens_corridor_times(corridor_runs):
     assert (res["mean_s"] < base["mean_s"]).all()
 
 
+@pytest.mark.slow
 def test_plain_sumo_is_one_option_away_and_differs(corridor_runs):
     plain, model = corridor_runs["plain"], corridor_runs["base"]
     assert plain.stats["commands_sent"] == 0 and model.stats["commands_sent"] > 0
     assert not np.isclose(plain.corridor_summary["mean_s"], model.corridor_summary["mean_s"]).all()
 
 
+@pytest.mark.slow
 def test_outputs_are_written(corridor_runs):
     r = corridor_runs["base"]
     tt = pd.read_csv(r.files["travel_times"])
@@ -184,6 +190,7 @@ def test_a_held_vehicle_follows_the_real_speed_and_does_not_jump_when_released(t
     assert v[release + 9] > v[release] + 5.0  # and it does accelerate away
 
 
+@pytest.mark.slow
 def test_bologna_runs_to_completion_without_collisions(tmp_path):
     r = _run(SC / "bologna_acosta.toml", tmp_path)
     st = r.stats
