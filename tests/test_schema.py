@@ -38,7 +38,7 @@ SHIPPED = sorted(SC.glob("*.toml"))
 def test_the_generated_docs_and_json_schemas_are_fresh():
     stale = schema.stale(DOCS)
     assert not stale, (f"{[str(p) for p in stale]} are stale: run "
-                       "python -m sumo_mobility.scenario.schema --write docs")
+                       "python -m sumo_mobility.scenario --write docs")
 
 
 def test_check_exits_non_zero_when_stale_and_write_makes_them_fresh(tmp_path):

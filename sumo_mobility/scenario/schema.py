@@ -9,7 +9,7 @@ the allowed values or range), and the same table does three jobs:
 - ``docs/scenario-reference.md``, every key of every file in a table per section;
 - a JSON Schema per file (draft 2020-12, ``docs/schema/*.schema.json``) for editors.
 
-``python -m sumo_mobility.scenario.schema --write docs`` writes the docs, and ``--check docs``
+``python -m sumo_mobility.scenario --write docs`` writes the docs, and ``--check docs``
 exits 1 when they are stale (``tests/test_schema.py`` fails then too).
 
 Why a small module of our own and not pydantic (``extra="forbid"``): pydantic would be a
@@ -430,15 +430,20 @@ SWEEP = FileKind("sweep", "Sweep file", "A batch of runs: a base scenario and wh
 
 # -- the prioritisation study -------------------------------------------------------------
 
+#: the keys both kinds of study open with
+_STUDY_HEAD = (
+    _f("name", "string", "names the study", default_text="the file's name without `.toml`",
+       checked=False),
+    _f("base", "string", "the scenario of today's network, IRI and demand", _PATH,
+       required=True),
+)
+
 _CUR = "currency"
 
 PRIORITIZE = FileKind("prioritize", "Prioritisation study file", "Which candidate "
                       "treatments to fund within a budget (`sumo-mobility prioritize`).", _table(
     "", "",
-    _f("name", "string", "names the study", default_text="the file's name without `.toml`",
-       checked=False),
-    _f("base", "string", "the scenario of today's network, IRI and demand", _PATH,
-       required=True),
+    *_STUDY_HEAD,
     _f("seeds", "array", "the seeds each case runs with (distinct), paired by seed",
        default_text="the base scenario's seed", of=Field("*", "integer", checked=False)),
     _f("set", "map", "changes to the base scenario: " + _SETTINGS, default={},
@@ -503,10 +508,7 @@ PRIORITIZE = FileKind("prioritize", "Prioritisation study file", "Which candidat
 PROGRAMME = FileKind("programme", "Programme study file", "A multi-year works programme on "
                      "sections of a network (`sumo-mobility programme`).", _table(
     "", "",
-    _f("name", "string", "names the study", default_text="the file's name without `.toml`",
-       checked=False),
-    _f("base", "string", "the scenario of today's network, IRI and demand", _PATH,
-       required=True),
+    *_STUDY_HEAD,
     _f("set", "map", "changes to the base scenario: " + _SETTINGS, default={},
        key_meaning="scenario setting"),
     _f("seeds", "array", "the seeds of the level and check runs (distinct)", default=[1, 2],
@@ -658,7 +660,7 @@ def _sections(kind: FileKind) -> list[tuple[str, str, list[Field], str]]:
 def reference_markdown() -> str:
     lines = ["# Scenario, sweep and study files: every key", "",
              "Generated from `sumo_mobility/scenario/schema.py` by "
-             "`python -m sumo_mobility.scenario.schema --write docs`; do not edit by hand "
+             "`python -m sumo_mobility.scenario --write docs`; do not edit by hand "
              "(`tests/test_schema.py` fails when this file is stale). Editors can check a "
              "file against the JSON Schema in `docs/schema/`.", "",
              "Every table is closed unless it says otherwise: a key it doesn't list is an "
@@ -735,7 +737,7 @@ def stale(docs: Path) -> list[Path]:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m sumo_mobility.scenario.schema",
+    ap = argparse.ArgumentParser(prog="python -m sumo_mobility.scenario",
                                  description="write or check the reference docs and JSON "
                                              "Schemas generated from the file schema")
     group = ap.add_mutually_exclusive_group(required=True)
@@ -751,7 +753,7 @@ def main(argv=None) -> int:
         return 0
     old = stale(args.check)
     for path in old:
-        print(f"{path}: stale; run python -m sumo_mobility.scenario.schema --write "
+        print(f"{path}: stale; run python -m sumo_mobility.scenario --write "
               f"{args.check}", file=sys.stderr)
     return 1 if old else 0
 
