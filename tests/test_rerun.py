@@ -187,6 +187,23 @@ def _written_in_full(path, want) -> bool:
 
 
 @pytest.mark.sumo
+#: how long the proxy may take to exit after Ctrl-C before it is killed [s]: by then the
+#: recording was checked to be written in full, so a slow shutdown is not what is tested
+PROXY_EXIT_S = 60
+
+
+def _stop(proc) -> None:
+    """Ctrl-C to the launcher and the real binary; SIGKILL if they don't exit.  A process
+    started where SIGINT is ignored (a background job of a shell without job control)
+    never sees the Ctrl-C."""
+    os.killpg(proc.pid, signal.SIGINT)
+    try:
+        proc.wait(timeout=PROXY_EXIT_S)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=PROXY_EXIT_S)
+
+
 def test_connect_streams_the_run_to_a_listening_rerun(tmp_path):
     """--rerun connect against a real `rerun --save` gRPC proxy on loopback: what it
     receives and writes is the same recording a local save gives."""
@@ -214,7 +231,6 @@ def test_connect_streams_the_run_to_a_listening_rerun(tmp_path):
         wait_until(lambda: _written_in_full(received, want), 300,
                    "the proxy wrote the whole recording it received", proc, interval_s=0.3)
     finally:
-        os.killpg(proc.pid, signal.SIGINT)  # the launcher and the real binary
-        proc.wait(timeout=300)
+        _stop(proc)
     got = read_rrd(received)
     assert _vehicle_points(got) == _vehicle_points(want) and set(got) == set(want)
