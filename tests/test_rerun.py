@@ -1,5 +1,8 @@
 """Rerun logs read back from the .rrd with the Rerun SDK (rerun.chunk.RrdReader)."""
 
+import os
+import signal
+import subprocess
 from collections import defaultdict
 
 import numpy as np
@@ -186,7 +189,6 @@ def _written_in_full(path, want) -> bool:
     return set(got) == set(want) and _vehicle_points(got) == _vehicle_points(want)
 
 
-@pytest.mark.sumo
 #: how long the proxy may take to exit after Ctrl-C before it is killed [s]: by then the
 #: recording was checked to be written in full, so a slow shutdown is not what is tested
 PROXY_EXIT_S = 60
@@ -204,13 +206,11 @@ def _stop(proc) -> None:
         proc.wait(timeout=PROXY_EXIT_S)
 
 
+@pytest.mark.sumo
 def test_connect_streams_the_run_to_a_listening_rerun(tmp_path):
     """--rerun connect against a real `rerun --save` gRPC proxy on loopback: what it
     receives and writes is the same recording a local save gives."""
-    import os
     import shutil
-    import signal
-    import subprocess
     import sys
     from pathlib import Path
     saved = simulation.run(scenario.load(SC / "paper_1000m.toml"), tmp_path / "save")
