@@ -56,6 +56,7 @@ def child(mode: str, size: int, cfg_dir: Path) -> dict:
         out = Path(tempfile.mkdtemp(prefix="rrd_bench_"))
     session = simulation.Session(s, out, write=out is not None)
     if mode == "traci":
+        session.prepare()  # the command line and the controller's tables, SUMO not started
         return _child_traci(session, warm, k)
     lib = session.lib
     session.start()

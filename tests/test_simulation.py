@@ -258,7 +258,7 @@ def test_a_run_parses_its_network_once_and_constructing_a_session_does_nothing(t
     out = tmp_path / "run"
     with mock.patch.object(sumolib.net, "readNet", wraps=sumolib.net.readNet) as read:
         session = simulation.Session(s, out)
-        assert read.call_count == 0 and not out.exists() and session.lib is None
+        assert read.call_count == 0 and not out.exists() and not session.prepared
         session.run_to_end()
         session.result()
     assert read.call_count == 1

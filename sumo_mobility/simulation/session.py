@@ -72,7 +72,7 @@ class Session:
     TraCI's API): signals, rerouting, an RL agent; the controller takes the vehicles' state
     as SUMO shows it each step.  ``observers`` are called after every step (see
     :data:`Observer`).  The constructor has no side effects: nothing is read, written or
-    started before :meth:`start` (or :meth:`prepare`).
+    started before :meth:`start` (or :meth:`prepare`); ``session.lib`` is the API module.
     """
 
     def __init__(self, s: Scenario, out_dir=None, *, write: bool = True,
@@ -82,7 +82,8 @@ class Session:
         self.gui = gui
         self.write = write
         self.out_dir = Path(out_dir).resolve() if out_dir is not None else None
-        self.lib = None
+        # sumo-gui runs in a process of its own, driven through TraCI (the same API)
+        self.lib = _libsumo() if gui is None else _traci()
         self.prepared = self.started = False
         self.logger = None
         self._scratch: str | None = None
@@ -98,8 +99,6 @@ class Session:
         if self.prepared:
             return
         s = self.s
-        # sumo-gui runs in a process of its own, driven through TraCI (the same API)
-        self.lib = _libsumo() if self.gui is None else _traci()
         if self.out_dir is not None:
             self.out_dir.mkdir(parents=True, exist_ok=True)
         net_path = self._network_with_iri()
