@@ -91,6 +91,7 @@ def _child_traci(session, warm: int, k: int) -> dict:
     from sumo_mobility import simulation
     from sumo_mobility.model.driver import driver_pedal, feedforward_gain
     from sumo_mobility.network import sumo_binary
+    from sumo_mobility.model.stepper import step as model_step
     from sumo_mobility.simulation.controller import SPEED_MODE
     if getattr(traci, "isLibsumo", lambda: False)() or os.environ.get("LIBSUMO_AS_TRACI"):
         raise SystemExit("traci is libsumo here (LIBSUMO_AS_TRACI): the baseline would be fake")
@@ -118,7 +119,7 @@ def _child_traci(session, warm: int, k: int) -> dict:
         pedal = driver_pedal(net.speed[e], speed, iri, ff, 40.0, 200.0)
         pidx = bank.pedal_index(pedal)
         rows = bank.index(np.zeros(len(ids), int), net.iri_level[e], pidx)
-        new = simulation.step(bank, state, rows, bank.pedal_levels[pidx])
+        new = model_step(bank, state, rows, bank.pedal_levels[pidx])
         cmd = np.maximum(new[:, 3] - state[:, 3], 0.0)
         for v, c, zz in zip(ids, cmd, new):
             if v not in z:
