@@ -88,10 +88,9 @@ def _child_traci(session, warm: int, k: int) -> dict:
     import numpy as np
     import traci
 
-    from sumo_mobility import simulation
     from sumo_mobility.model.driver import driver_pedal, feedforward_gain
-    from sumo_mobility.network import sumo_binary
     from sumo_mobility.model.stepper import step as model_step
+    from sumo_mobility.network import sumo_binary
     from sumo_mobility.simulation.controller import SPEED_MODE
     if getattr(traci, "isLibsumo", lambda: False)() or os.environ.get("LIBSUMO_AS_TRACI"):
         raise SystemExit("traci is libsumo here (LIBSUMO_AS_TRACI): the baseline would be fake")
