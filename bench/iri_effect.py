@@ -30,7 +30,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from sumo_mobility import scenario, simulation  # noqa: E402
-from sumo_mobility.simulation import runner
+from sumo_mobility.simulation import runner  # noqa: E402
 
 NET = REPO / "networks" / "iri_test_road" / "iri_test_road.net.xml"
 LEVELS = (1.0, 2.0, 3.0, 4.0)

@@ -359,9 +359,10 @@ def section_cost(curves: Curves, edges, iri_m_per_km: float, unit: UnitCosts) ->
 
 def programme_cost(curves: Curves, unit: UnitCosts, section_edges: dict,
                    periods_per_year: float):
-    """A ``road_user_cost(section, year, IRI)`` for :class:`sumo_mobility.maintenance.programme.Programme`:
-    the section's cost per simulated period (:func:`section_cost`) times
-    ``periods_per_year`` (e.g. 500 peak hours a year for a one-hour scenario).
+    """A ``road_user_cost(section, year, IRI)`` for
+    :class:`sumo_mobility.maintenance.programme.Programme`: the section's cost per simulated
+    period (:func:`section_cost`) times ``periods_per_year`` (e.g. 500 peak hours a year for
+    a one-hour scenario).
     ``section_edges`` maps each section id to its edges."""
     if not (isinstance(periods_per_year, (int, float)) and math.isfinite(periods_per_year)
             and periods_per_year > 0):

@@ -158,7 +158,8 @@ class ModelParams:
 
     def __post_init__(self):
         if self.reading not in READINGS:
-            raise ParamsError(f"ModelParams.reading must be one of {READINGS}, got {self.reading!r}")
+            raise ParamsError(f"ModelParams.reading must be one of {READINGS}, "
+                              f"got {self.reading!r}")
 
     @property
     def wheel_gain(self) -> float:

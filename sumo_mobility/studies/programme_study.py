@@ -2,7 +2,8 @@
 
 :mod:`sumo_mobility.maintenance.programme` chooses the programme and
 :mod:`sumo_mobility.studies.cost_runs` draws the road-user cost curves; this module joins them
-for a network and writes what an agency reads.  The order matters because the simulation is the slow part:
+for a network and writes what an agency reads.  The order matters because the simulation
+is the slow part:
 
 1. the study file is read and checked against the base scenario's network *before* any
    run, so bad input costs nothing (each error names the file, the entry and the value);
