@@ -58,10 +58,10 @@ def observed():
         ctl = session.ctl
         rows = np.flatnonzero(ctl.fleet.mode == PAPER)
         z = ctl.fleet.z[rows].copy()
-        pedal, pidx = ctl.pedal(rows, z.copy())
+        edge, model = ctl.fleet.edge[rows].copy(), ctl.fleet.model[rows].copy()
+        pedal, pidx = ctl.pedal(rows, z.copy(), edge, model)
         stage = {"rows": rows, "z": z, "pedal": pedal, "pidx": pidx,
-                 "iri": ctl.iri_under(rows), "edge": ctl.fleet.edge[rows].copy(),
-                 "model": ctl.fleet.model[rows].copy()}
+                 "iri": ctl.iri_under(edge), "edge": edge, "model": model}
         yield session, snaps, stage
     finally:
         session.close()
@@ -89,7 +89,8 @@ def test_the_edge_under_each_vehicle_is_sumos(observed):
 
 def test_the_iri_under_each_vehicle_is_its_edges(observed):
     session, _, stage = observed
-    np.testing.assert_array_equal(stage["iri"], session.net.iri[stage["edge"]])
+    names = session.net.edges["edge_id"].to_numpy()[stage["edge"]]
+    np.testing.assert_array_equal(stage["iri"], session.iri.loc[names].to_numpy())
     assert len(set(stage["iri"])) > 1  # the corridor's segments differ in condition
 
 

@@ -410,9 +410,9 @@ class Controller:
         frac = min(max((target - odo0) / (odo1 - odo0), 0.0), 1.0)
         return t0 + frac * self.dt
 
-    def iri_under(self, rows) -> np.ndarray:
-        """The IRI under each vehicle of ``rows``: its edge's [m/km]."""
-        return self.net.iri[self.fleet.edge[rows]]
+    def iri_under(self, edge: np.ndarray) -> np.ndarray:
+        """The IRI under each vehicle, by the index of its edge: the edge's [m/km]."""
+        return self.net.iri[edge]
 
     # -- 4.–6. pedal, model step, commands, by who drives ---------------------------------
     def control(self, speeds: np.ndarray, moved: np.ndarray) -> int:
@@ -439,9 +439,9 @@ class Controller:
         self.sync_with_sumo(rows, z, v)
         odo = f.odo[rows]
         z[:, POS] = odo
-        pedal, pidx = self.pedal(rows, z)
-        model = f.model[rows]
-        z_new = self.model_step(z, model, self.net.iri_level[f.edge[rows]], pidx, pedal)
+        edge, model = f.edge[rows], f.model[rows]
+        pedal, pidx = self.pedal(rows, z, edge, model)
+        z_new = self.model_step(z, model, self.net.iri_level[edge], pidx, pedal)
         f.z[rows] = z_new
         f.pedal[rows] = pedal
         f.ft[rows] = self.ft_gain[model] * z_new[:, ENGINE]
@@ -459,14 +459,15 @@ class Controller:
             correct_speed(z, held, v[held],
                           np.maximum((v[held] - f.v_prev[rows][held]) / self.dt, 0.0))
 
-    def pedal(self, rows, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def pedal(self, rows, z: np.ndarray, edge: np.ndarray,
+              model: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The pedal of each vehicle [N] and its index among the bank's levels: the driver's
-        toward the speed SUMO would choose, or the type's constant pedal."""
+        toward the speed SUMO would choose, or the type's constant pedal (``edge`` and
+        ``model``: each vehicle's edge and model index)."""
         f, s, bank = self.fleet, self.s, self.bank
         if s.pedal_mode == "driver":
-            edge, model = f.edge[rows], f.model[rows]
             v_des = np.minimum(f.v_max[rows], f.speed_factor[rows] * self.net.speed[edge])
-            pedal = driver_pedal(v_des, z[:, SPEED], self.net.iri[edge], self.ff[model],
+            pedal = driver_pedal(v_des, z[:, SPEED], self.iri_under(edge), self.ff[model],
                                  s.driver_gain_N_per_m_s, s.pedal_max_N)
             pidx = bank.pedal_index(pedal)
             return bank.pedal_levels[pidx], pidx
@@ -508,17 +509,16 @@ class Controller:
         f = self.fleet
         model, edge = f.model[rows], f.edge[rows]
         road = self.road.take(model)
-        iri, grade = self.iri_under(rows), self.net.grade[edge]
-        force = self.book_energy(rows, road, speeds, moved, iri, grade)
+        iri, grade = self.iri_under(edge), self.net.grade[edge]
+        force = self.book_energy(rows, model, edge, road, speeds, moved, iri, grade)
         f.ft[rows] = force
         f.pedal[rows] = np.clip(force / self.phys_gain[model], 0.0, self.s.pedal_max_N)
         return self.send_speed_factors(rows, road, edge, iri, grade)
 
-    def book_energy(self, rows, road, speeds, moved, iri, grade) -> np.ndarray:
+    def book_energy(self, rows, model, edge, road, speeds, moved, iri, grade) -> np.ndarray:
         """The road load of the step SUMO made, booked per edge and class; the mean
         tractive force of the step [N]."""
         f, ref = self.fleet, self.s.iri_reference_m_per_km
-        model, edge = f.model[rows], f.edge[rows]
         v0, v1, dx = f.v_prev[rows], speeds[rows], moved[rows]
         force, work, rough = rl.tractive_energy_J(road, v0, v1, dx, iri, grade, ref)
         cls = self.phys_class[model]
