@@ -243,27 +243,29 @@ def _cmd_iri_apply(args) -> int:
     return 0
 
 
-#: other names surveys give the coordinate columns
-POINT_SYNONYMS = {"latitude": "lat", "longitude": "lon", "Latitude": "lat", "Longitude": "lon",
-                  "lng": "lon", "long": "lon", "X": "x", "Y": "y"}
-SURVEY_COLUMNS = ("a survey needs iri_m_per_km and either lat/lon (or latitude/longitude), "
-                  "x/y in the network's coordinates, or osm_way_id (a per-way table)")
-
-
 def _cmd_iri_from_points(args) -> int:
+    import gc
 
     from . import network
-    data = network.read_table(args.points, "survey CSV", SURVEY_COLUMNS)
-    data = data.rename(columns={k: v for k, v in POINT_SYNONYMS.items()
-                                if k in data.columns and v not in data.columns})
-    if not ({"lat", "lon"} <= set(data.columns) or {"x", "y"} <= set(data.columns)
-            or "osm_way_id" in data.columns):
-        raise UserError(f"{args.points}: has columns {list(data.columns)}; {SURVEY_COLUMNS}")
-    if {"lat", "lon"} <= set(data.columns) or {"x", "y"} <= set(data.columns):
-        rep = network.iri_from_points(args.net, data, max_distance_m=args.max_distance)
-        how = f"nearest edge within {args.max_distance:g} m"
+    from .network import survey, survey_files
+    for opt, v in (("--max-distance", args.max_distance), ("--sample-step", args.sample_step)):
+        if not 0 < v < float("inf"):
+            raise UserError(f"{opt} {v:g}: give a distance in metres above 0")
+    data = survey_files.read_survey(args.points, iri_column=args.iri_column,
+                                    iri_unit=args.iri_unit, layer=args.layer)
+    d = args.max_distance
+    if data.kind == "points":
+        rep = survey.iri_from_points(args.net, data.table, max_distance_m=d, source=data.source)
+        how = f"nearest edge within {d:g} m"
+    elif data.kind == "lines":
+        rep = survey.iri_from_lines(args.net, data.lines, data.iri, max_distance_m=d,
+                                    sample_m=args.sample_step, source=data.source)
+        how = f"lines sampled every {args.sample_step:g} m, nearest edge within {d:g} m"
+    elif data.kind == "ranges":
+        rep = survey.iri_from_edge_ranges(args.net, data.table, source=data.source)
+        how = "segments along edges"
     else:
-        rep = network.iri_from_ways(args.net, data)
+        rep = survey.iri_from_ways(args.net, data.table)
         how = "OSM way id (origId)"
     print(f"{args.points} → {args.net} by {how}: {rep.summary()}")
     if rep.edges_without_data:
@@ -272,9 +274,13 @@ def _cmd_iri_from_points(args) -> int:
               + (f" (and {len(rep.edges_without_data) - 30} more)"
                  if len(rep.edges_without_data) > 30 else ""))
     if rep.per_edge.empty:
-        raise UserError("no point matched any edge: nothing to write")
+        raise UserError(f"{args.points}: no point matched any edge within {d:g} m: nothing "
+                        f"to write; check the survey's coordinates, or raise --max-distance")
     if args.csv_out:
         rep.per_edge.to_csv(args.csv_out, index=False)
+    # sumolib's network is a web of cycles (edges ↔ nodes): collected now, before the copy
+    # of the network is written, it lowers the command's peak memory by a fifth
+    gc.collect()
     out = network.apply_iri(args.net, rep.per_edge[["edge_id", "iri_m_per_km"]], args.output)
     print(f"written {out}")
     return 0
@@ -362,14 +368,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("csv")
     p.add_argument("-o", "--output", required=True)
     p.set_defaults(func=_cmd_iri_apply)
-    p = isub.add_parser("from-points", help="IRI from survey points (lat/lon or x/y) or per "
-                        "OSM way (osm_way_id) onto a network")
+    p = isub.add_parser("from-points", help="IRI from a survey onto a network: points or "
+                        "lines (CSV, GeoJSON, GeoPackage), per OSM way, or along edges "
+                        "(docs/surveys.md)")
     p.add_argument("net")
-    p.add_argument("points")
+    p.add_argument("points", help="survey file: .csv, .geojson/.json or .gpkg")
     p.add_argument("-o", "--output", required=True)
     p.add_argument("--max-distance", type=float, default=15.0,
                    help="largest point-to-edge distance that matches [m] (default 15)")
     p.add_argument("--csv-out", help="also write the per-edge result as CSV")
+    p.add_argument("--iri-column", help="the survey's IRI column, if not iri_m_per_km or "
+                   "iri_in_per_mi (then give --iri-unit)")
+    p.add_argument("--iri-unit", choices=("m/km", "in/mi"),
+                   help="unit of --iri-column (1 in/mi = 0.0157828 m/km)")
+    p.add_argument("--layer", help="GeoPackage layer (default: the only or first one)")
+    p.add_argument("--sample-step", type=float, default=5.0,
+                   help="survey lines are matched as points this far apart [m] (default 5)")
     p.set_defaults(func=_cmd_iri_from_points)
     return ap
 
