@@ -7,6 +7,7 @@ import json
 import math
 import re
 import subprocess
+import sys
 
 import numpy as np
 import pandas as pd
@@ -388,6 +389,15 @@ def test_gis_file_without_or_with_a_bad_crs_is_an_error_naming_it(gpd, lira, tmp
                             crs="EPSG:4326")
     poly.to_file(tmp_path / "poly.geojson")
     assert "feature 1 has a Polygon" in _cli_error(capsys, net, tmp_path / "poly.geojson")
+
+
+def test_a_gis_survey_without_the_extra_says_how_to_install_it(lira, tmp_path, capsys,
+                                                               monkeypatch):
+    (tmp_path / "s.geojson").write_text('{"type": "FeatureCollection", "features": []}')
+    monkeypatch.setitem(sys.modules, "pyogrio", None)  # as if not installed
+    err = _cli_error(capsys, lira[0], tmp_path / "s.geojson")
+    assert "GIS surveys need geopandas and pyogrio" in err
+    assert "pip install 'sumo-mobility[gis]'" in err
 
 
 def test_unit_conversion_is_exact():

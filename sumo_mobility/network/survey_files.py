@@ -184,7 +184,8 @@ def _numbers(chunk: pd.DataFrame, col: str, path: Path, first_line: int, what: s
 def _read_points(path: Path, header, canon, iri_column, iri_unit) -> Survey:
     by_canon = {v: k for k, v in canon.items()}
     iri_col, unit = _iri_column(header, iri_column, iri_unit, str(path))
-    coords = ["lat", "lon"] if {"lat", "lon"} <= set(by_canon) else ["x", "y"]
+    # x/y first, as iri_from_points takes them: a file with both is in the network's frame
+    coords = ["x", "y"] if {"x", "y"} <= set(by_canon) else ["lat", "lon"]
     trip = [c for c in ("trip", "trip_dist_m") if c in by_canon]
     usecols = [by_canon[c] for c in coords + trip] + [iri_col]
     cols = {c: [] for c in coords + trip + ["iri_m_per_km"]}
@@ -301,7 +302,11 @@ def _read_gis(path: Path, layer, iri_column, iri_unit) -> Survey:
     points, lines, iri, first = [], [], [], 1
     for skip in range(0, n, step) if step else [0]:
         kw = {"skip_features": skip, "max_features": step} if step else {}
-        gdf = pyogrio.read_dataframe(path, layer=layer, columns=[iri_col] + extra, **kw)
+        try:
+            gdf = pyogrio.read_dataframe(path, layer=layer, columns=[iri_col] + extra, **kw)
+        except Exception as exc:  # pyogrio's DataSourceError, DataLayerError, FieldError
+            raise NetworkError(f"{path}: not a readable GIS file ({type(exc).__name__}: "
+                               f"{' '.join(str(exc).split())})") from None
         try:
             gdf = gdf.to_crs(4326)
         except Exception as exc:  # pyproj's CRSError, ProjError
