@@ -25,6 +25,8 @@ SURVEY_BREAK_M = 50.0
 #: a survey line is matched as points this far apart along it, each standing for its share
 #: of the line's length [m]
 LINE_SAMPLE_M = 5.0
+
+
 @dataclass(frozen=True)
 class MatchReport:
     """What mapping survey data onto a network did."""
