@@ -1,108 +1,285 @@
 """Controller overhead: plain libsumo stepping vs our controller vs a naive TraCI controller.
 
-Run: python bench/controller_overhead.py            (about 100, 1,000 and 5,000 vehicles)
-     python bench/controller_overhead.py --sizes 1000
+Run: python bench/controller_overhead.py                  (about 1,000, 5,000 and 20,000 vehicles)
+     python bench/controller_overhead.py --sizes 1000 --repeats 5
 
-Every measurement runs in a fresh process of its own (libsumo is one simulation per
-process) from the same warmed-up state of a generated signalised grid: W steps of
-plain stepping fill the network, then K steps are timed in the mode under test:
+Each size is a generated signalised grid, warmed up once by plain stepping and saved with
+SUMO's ``saveState``; every measurement then runs in a fresh process of its own (libsumo is
+one simulation per process) that loads that state, settles a few steps and times K steps:
 
 (a) plain    libsumo.simulationStep() alone
-(b) ours     sumo_mobility's controller (driver pedal, the exact batched model step)
-(c) traci    the same model driven the naive way over TraCI's socket: per vehicle
-             getSpeed, getRoadID, getLanePosition and setSpeed each step; client and
-             SUMO server pinned to one core (taskset -c 0)
+(b) ours     sumo_mobility's controller, driver pedal, for the paper preset (the model drives:
+             setSpeed) and for the default physical mode (SUMO drives: energy booked, speed
+             factors sent on entering an edge)
+(c) traci    the same work done the naive way over TraCI's socket: per vehicle getSpeed,
+             getRoadID and getLanePosition each step, then setSpeed for each vehicle (paper)
+             or setSpeedFactor on entering an edge (physical); client and SUMO server
+             pinned to one core (taskset -c 0)
+
+In (b) the steps alternate: odd steps are timed as the controller's, even ones measure the
+call floor in the same run, just after SUMO's step (caches as cold as the controller finds
+them): one ``getSpeed`` per running vehicle, and the commands sent two steps before sent again
+(``setSpeed``, or ``setSpeedFactor`` in the physical mode, each with the value SUMO already
+holds, so the run is unchanged).  The floor per vehicle-step is the getter's cost plus the
+command's cost times the commands the controller sends per vehicle-step.  The odd steps also
+give the per-stage profile (perf_counter around each of the controller's stage methods) and
+(a) is timed on the same odd steps.
+
+The repeats are interleaved (a, b paper, b physical, c paper, c physical, the order rotating
+from one repeat to the next) so that drifts in the machine's load hit all modes; every figure
+is the median of the repeats, printed with its spread (min–max) and the load average.  A
+target whose median misses it is reported missed, however small the miss.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
-import shutil
+import resource
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
+from collections import defaultdict
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent))
 
-# junctions per side, vehicles per hour, warm-up steps, timed steps
-SIZES = {100: (4, 1500, 500, 300), 1000: (10, 11500, 500, 300), 5000: (20, 40000, 600, 60)}
-TARGET_RATIO = 1.3
-TARGET_TRACI = 20.0
+#: junctions per side, vehicles per hour, flows (None: gridgen's), warm-up steps, settle
+#: steps, timed steps (ours and plain; half of ours measure the floor), TraCI's timed steps
+SIZES = {1000: (10, 11500, None, 500, 4, 160, 16),
+         5000: (20, 40000, None, 600, 4, 40, 4),
+         20000: (30, 150000, 600, 540, 2, 8, 1)}
+PRESETS = ("paper", "physical")
+TARGET_RATIO = {1000: 1.15, 5000: 1.10, 20000: 1.15}
+TARGET_FLOOR_X = 1.5
+TARGET_ARRAY_BYTES = 2048
+#: the controller's stage methods the profile times, grouped as printed (µs per vehicle)
+STAGES = {
+    "SUMO speeds (getSpeed, odometers)": ("sumo_speeds",),
+    "arrivals and departures": ("arrivals", "departures"),
+    "edge tracking (getRouteIndex past an edge's end)": ("track_edges",),
+    "pedal (sync with SUMO, driver)": ("sync_with_sumo", "pedal"),
+    "model step / energy booking": ("model_step", "book_energy"),
+    "commands (setSpeed / setSpeedFactor)": ("speed_command", "send_speeds",
+                                             "send_speed_factors"),
+}
+WRAPPED = [m for ms in STAGES.values() for m in ms] + ["step"]
 
 
-def _scenario(cfg_dir: Path, end_s: float):
+def _scenario(cfg_dir: Path, preset: str, state: Path | None, end_s: float):
     from sumo_mobility.scenario import Scenario, VehicleSpec
+    args = ("--ignore-route-errors", "true", "--no-warnings", "true")
+    if state is not None:
+        args += ("--load-state", str(state))
     return Scenario(name="grid", source=None, net=cfg_dir / "grid.net.xml",
                     routes=(cfg_dir / "grid.rou.xml",), step_length_s=1.0, end_s=end_s, seed=1,
-                    iri_default_m_per_km=2.5, vehicle=VehicleSpec("paper"), pedal_mode="driver",
-                    sumo_args=("--ignore-route-errors", "true", "--no-warnings", "true"))
+                    iri_default_m_per_km=2.5, vehicle=VehicleSpec(preset), pedal_mode="driver",
+                    sumo_args=args)
 
 
-def child(mode: str, size: int, cfg_dir: Path) -> dict:
+def _fastest(lib, domain: str, name: str):
+    """The cheapest binding of a libsumo call: its SWIG function, not the Python wrapper."""
+    raw = getattr(getattr(lib, "_libsumo", None), f"{domain}_{name}", None)
+    return raw if callable(raw) else getattr(getattr(lib, domain), name)
+
+
+def _peak_rss_bytes() -> int:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # kB on Linux
+
+
+# -- the children ---------------------------------------------------------------------------
+def child_warm(size: int, cfg_dir: Path) -> dict:
+    """Plain stepping from the start to the warmed-up state, saved for every other child."""
+    import libsumo
+
     from sumo_mobility import simulation
-    from sumo_mobility.scenario import with_changes
-    from sumo_mobility.simulation.rerun_log import RerunOptions
-    _, _, warm, k = SIZES[size]
-    s = _scenario(cfg_dir, warm + k + 10)
-    out = None
-    if mode == "ours_rerun":  # the controller with Rerun logging at its default settings
-        s = with_changes(s, rerun=RerunOptions())
-        out = Path(tempfile.mkdtemp(prefix="rrd_bench_"))
-    session = simulation.Session(s, out, write=out is not None)
-    if mode == "traci":
-        session.prepare()  # the command line and the controller's tables, SUMO not started
-        return _child_traci(session, warm, k)
-    lib = session.lib
-    session.start()
+    warm = SIZES[size][3]
+    session = simulation.Session(_scenario(cfg_dir, "paper", None, 3000), None, write=False)
+    session.prepare()
+    libsumo.start(session.cmd)
     for _ in range(warm):
-        lib.simulationStep()
-    running = 0
-    if mode in ("ours", "ours_rerun"):
-        session.adopt_running()
-        t0 = time.perf_counter()
-        for _ in range(k):
-            session.step()
-            running += len(session.ctl.fleet)
-    else:
-        t0 = time.perf_counter()
-        for _ in range(k):
-            lib.simulationStep()
-            running += lib.vehicle.getIDCount()
-    wall = time.perf_counter() - t0
+        libsumo.simulationStep()
+    libsumo.simulation.saveState(str(cfg_dir / "state.xml.gz"))
+    n = libsumo.vehicle.getIDCount()
+    libsumo.close()
     session.close()
-    extra = {}
-    if out is not None:
-        session.result()
-        extra["rrd_bytes"] = sum(p.stat().st_size for p in out.glob("*.rrd"))
-        shutil.rmtree(out)
-    return {"wall_s": wall, "steps": k, "mean_running": running / k, **extra}
+    return {"running": n}
 
 
-def _child_traci(session, warm: int, k: int) -> dict:
+def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
+    import numpy as np
+
+    from sumo_mobility import simulation
+    from sumo_mobility.simulation import controller as ctl_mod
+    _, _, _, _, settle, k, _ = SIZES[size]
+    s = _scenario(cfg_dir, preset, cfg_dir / "state.xml.gz", 3000)
+    pc = time.perf_counter
+    session = simulation.Session(s, None, write=False)
+    lib = session.lib
+    if mode == "plain":
+        session.prepare()
+        lib.start(session.cmd)
+        for _ in range(settle):
+            lib.simulationStep()
+        wall = running = 0.0
+        for i in range(k):
+            t0 = pc()
+            lib.simulationStep()
+            dt = pc() - t0
+            if i % 2 == 0:  # the steps ours is timed on
+                wall += dt
+                running += lib.vehicle.getIDCount()
+        lib.close()
+        session.close()
+        timed = (k + 1) // 2
+        return {"step_s": wall / timed, "running": running / timed, "rss": _peak_rss_bytes()}
+
+    # (b) ours: the stage methods timed on the timed steps
+    acc: dict = defaultdict(float)
+    on = [False]
+
+    def timed(name, f):
+        @functools.wraps(f)
+        def g(*a, **kw):
+            if not on[0]:
+                return f(*a, **kw)
+            t0 = pc()
+            try:
+                return f(*a, **kw)
+            finally:
+                acc[name] += pc() - t0
+        return g
+
+    C = ctl_mod.Controller
+    for name in WRAPPED:
+        if hasattr(C, name):
+            setattr(C, name, timed(name, getattr(C, name)))
+    session.start()
+    ctl = session.ctl
+    session.adopt_running()
+    floor = {"get_s": 0.0, "get_n": 0, "set_s": 0.0, "set_n": 0}
+    again: list = []  # (vehicle, the command SUMO holds) sent two steps before
+    get_speed = _fastest(lib, "vehicle", "getSpeed")
+    set_cmd = _fastest(lib, "vehicle", "setSpeed" if preset == "paper" else "setSpeedFactor")
+    real_step = lib.simulationStep
+
+    class FloorPass:  # session.lib for the floor steps: SUMO's step, then the floor's calls
+        def __getattr__(self, name):
+            return getattr(lib, name)
+
+        def simulationStep(self, *a):
+            real_step(*a)
+            # the running vehicles as the controller knows them (getIDList would walk
+            # SUMO's vehicle map and warm the caches the getters then find cold)
+            gone = set(lib.simulation.getArrivedIDList())
+            ids = [v for v in ctl.fleet.ids if v not in gone]
+            here = set(ids)
+            pairs = [(v, c) for v, c in again if v in here]
+            t0 = pc()
+            np.fromiter(map(get_speed, ids), float, len(ids))
+            t1 = pc()
+            for v, c in pairs:
+                set_cmd(v, c)
+            t2 = pc()
+            floor["get_s"] += t1 - t0
+            floor["get_n"] += len(ids)
+            floor["set_s"] += t2 - t1
+            floor["set_n"] += len(pairs)
+
+    class TimedStep:  # session.lib for the timed steps: SUMO's own step timed in the run
+        def __getattr__(self, name):
+            return getattr(lib, name)
+
+        def simulationStep(self, *a):
+            t0 = pc()
+            real_step(*a)
+            acc["sumo_step"] += pc() - t0
+
+    def commands_now() -> tuple:
+        f = ctl.fleet
+        return list(f.ids), (f.v_sent if preset == "paper" else f.sf_sent).copy()
+
+    for _ in range(settle):
+        session.step()
+    wall = running = sent = 0.0
+    for i in range(k):
+        f = ctl.fleet
+        if i % 2 == 0:  # timed as the controller's step
+            n0 = session.stats.commands_sent
+            on[0] = True
+            session.lib = TimedStep()
+            t0 = pc()
+            session.step()
+            wall += pc() - t0
+            session.lib = lib
+            on[0] = False
+            running += len(ctl.fleet)
+            sent += session.stats.commands_sent - n0
+        else:  # the floor, measured after SUMO's step; the commands this step sends recorded
+            ids0, cmd0 = commands_now()
+            session.lib = FloorPass()
+            session.step()
+            session.lib = lib
+            ids1, cmd1 = commands_now()
+            was = dict(zip(ids0, cmd0.tolist()))
+            again = [(v, c) for v, c in zip(ids1, cmd1.tolist())
+                     if c == c and not (v in was and was[v] == c)]
+    timed_steps = (k + 1) // 2
+    f = ctl.fleet
+    own = f.nbytes() if hasattr(f, "nbytes") else sum(a.nbytes for a in f.cols.values())
+    own += sum(r.nbytes for r in ctl.routes.values())
+    n_now = len(f)
+    session.close()
+    per_vs = 1e6 / running
+    sent_per_vs = sent / running
+    get_us = floor["get_s"] / max(floor["get_n"], 1) * 1e6
+    set_us = floor["set_s"] / max(floor["set_n"], 1) * 1e6
+    return {"step_s": wall / timed_steps, "running": running / timed_steps,
+            "rss": _peak_rss_bytes(), "own_bytes_per_vehicle": own / max(n_now, 1),
+            "stages_us": {m: acc[m] * per_vs for m in WRAPPED + ["sumo_step"]},
+            "sent_per_vehicle_step": sent_per_vs, "get_us": get_us, "set_us": set_us,
+            "floor_us": get_us + set_us * sent_per_vs}
+
+
+def child_traci(preset: str, size: int, cfg_dir: Path) -> dict:
     import numpy as np
     import traci
 
+    from sumo_mobility import simulation
+    from sumo_mobility.model import roadload as rl
     from sumo_mobility.model.driver import driver_pedal, feedforward_gain
     from sumo_mobility.model.stepper import step as model_step
     from sumo_mobility.network import sumo_binary
     from sumo_mobility.simulation.controller import SPEED_MODE
     if getattr(traci, "isLibsumo", lambda: False)() or os.environ.get("LIBSUMO_AS_TRACI"):
         raise SystemExit("traci is libsumo here (LIBSUMO_AS_TRACI): the baseline would be fake")
+    _, _, _, _, settle, _, k = SIZES[size]
+    s = _scenario(cfg_dir, preset, cfg_dir / "state.xml.gz", 3000)
+    session = simulation.Session(s, None, write=False)
+    session.prepare()  # the command line and the controller's tables, SUMO not started
     os.sched_setaffinity(0, {0})
     traci.start(["taskset", "-c", "0", sumo_binary("sumo")] + session.cmd[1:])
-    traci.simulationStep(float(warm))
+    for _ in range(settle):
+        traci.simulationStep()
     ctl = session.ctl
-    bank, net = ctl.bank, ctl.net
+    net = ctl.net
     edge_of = net.index
-    ff = feedforward_gain(ctl.models[0])
-    z = {}
     V = traci.vehicle
+    z: dict = {}
+    last_edge: dict = {}
+    v_prev: dict = {}
+    energy = np.zeros(len(net.length))
+    if preset == "paper":
+        bank = ctl.bank
+        ff = feedforward_gain(ctl.models[0])
+    else:
+        road = rl.RoadArrays.of([s.vehicle.model("car").road])
     running = 0
     t0 = time.perf_counter()
     for _ in range(k):
@@ -112,74 +289,195 @@ def _child_traci(session, warm: int, k: int) -> dict:
         edge = [V.getRoadID(v) for v in ids]
         _pos = [V.getLanePosition(v) for v in ids]
         e = np.array([edge_of.get(x, 0) for x in edge])
-        state = np.array([z.get(v, np.zeros(6)) for v in ids]).reshape(len(ids), 6)
-        state[:, 4] = speed
-        iri = net.iri[e]
-        pedal = driver_pedal(net.speed[e], speed, iri, ff, 40.0, 200.0)
-        pidx = bank.pedal_index(pedal)
-        rows = bank.index(np.zeros(len(ids), int), net.iri_level[e], pidx)
-        new = model_step(bank, state, rows, bank.pedal_levels[pidx])
-        cmd = np.maximum(new[:, 3] - state[:, 3], 0.0)
-        for v, c, zz in zip(ids, cmd, new):
-            if v not in z:
-                V.setSpeedMode(v, SPEED_MODE)
-            V.setSpeed(v, float(c))
-            z[v] = zz
+        if preset == "paper":
+            state = np.array([z.get(v, np.zeros(6)) for v in ids]).reshape(len(ids), 6)
+            state[:, 4] = speed
+            iri = net.iri[e]
+            pedal = driver_pedal(net.speed[e], speed, iri, ff, 40.0, 200.0)
+            pidx = bank.pedal_index(pedal)
+            rows = bank.index(np.zeros(len(ids), int), net.iri_level[e], pidx)
+            new = model_step(bank, state, rows, bank.pedal_levels[pidx])
+            cmd = np.maximum(new[:, 3] - state[:, 3], 0.0)
+            for v, c, zz in zip(ids, cmd, new):
+                if v not in z:
+                    V.setSpeedMode(v, SPEED_MODE)
+                V.setSpeed(v, float(c))
+                z[v] = zz
+        else:
+            v0 = np.array([v_prev.get(v, x) for v, x in zip(ids, speed)])
+            mine = road.take(np.zeros(len(ids), int))
+            _, work, _ = rl.tractive_energy_J(mine, v0, speed, speed, net.iri[e], net.grade[e],
+                                              s.iri_reference_m_per_km)
+            np.add.at(energy, e, work)
+            sf = rl.desired_speed_factor(mine, net.iri[e], net.speed[e],
+                                         s.iri_reference_m_per_km)
+            for v, x, ee, f in zip(ids, speed, edge, sf):
+                if last_edge.get(v) != ee:
+                    V.setSpeedFactor(v, float(f))
+                    last_edge[v] = ee
+                v_prev[v] = x
         running += len(ids)
     wall = time.perf_counter() - t0
     traci.close()
-    return {"wall_s": wall, "steps": k, "mean_running": running / k}
+    session.close()
+    return {"step_s": wall / k, "running": running / k}
 
 
-def measure(mode: str, size: int, cfg_dir: Path) -> dict:
+# -- the parent -----------------------------------------------------------------------------
+def _more_flows(d: Path, vph: float, n_flows: int, end_s: float, seed: int = 1) -> None:
+    """gridgen's routes again, with ``n_flows`` random origin-destination flows."""
+    import random
+
+    import sumolib
+    edges = [e.getID() for e in sumolib.net.readNet(str(d / "grid.net.xml")).getEdges()
+             if not e.getID().startswith(":")]
+    rng = random.Random(seed)
+    with open(d / "grid.rou.xml", "w") as f:
+        f.write('<routes>\n  <vType id="car" maxSpeed="20"/>\n')
+        for i in range(n_flows):
+            a, b = rng.sample(edges, 2)
+            f.write(f'  <flow id="f{i}" type="car" begin="0" end="{end_s}" from="{a}" '
+                    f'to="{b}" vehsPerHour="{vph / n_flows:.3f}" departLane="best" '
+                    f'departSpeed="max"/>\n')
+        f.write("</routes>\n")
+
+
+def measure(args: list[str]) -> dict:
     env = {k: v for k, v in os.environ.items() if k != "LIBSUMO_AS_TRACI"}
-    out = subprocess.run([sys.executable, __file__, "--child", mode, str(size), str(cfg_dir)],
+    load0 = os.getloadavg()[0]
+    out = subprocess.run([sys.executable, __file__, "--child", *args],
                          capture_output=True, text=True, env=env)
     if out.returncode != 0:
-        raise RuntimeError(f"{mode} at {size}: {out.stderr[-2000:]}")
-    return json.loads(out.stdout.strip().splitlines()[-1])
+        raise RuntimeError(f"{' '.join(args)}: {out.stderr[-3000:]}")
+    r = json.loads(out.stdout.strip().splitlines()[-1])
+    r["load"] = max(load0, os.getloadavg()[0])
+    return r
+
+
+def med(xs) -> float:
+    return statistics.median(xs)
+
+
+def spread(xs, fmt="{:.3f}") -> str:
+    return f"[{fmt.format(min(xs))}–{fmt.format(max(xs))}]"
+
+
+def report_size(size: int, runs: dict, targets: list) -> None:
+    plain = runs["plain"]
+    n_rep = len(plain)
+    print(f"\n== about {size:,} vehicles ({n_rep} interleaved repeats; medians [min–max]) ==")
+    a = [r["step_s"] * 1e3 for r in plain]
+    print(f"(a) plain libsumo: {med(a):8.2f} ms/step {spread(a, '{:.2f}')}, running "
+          f"{med([r['running'] for r in plain]):.0f}, peak RSS "
+          f"{med([r['rss'] for r in plain]) / med([r['running'] for r in plain]) / 1024:.1f} "
+          f"KiB per running vehicle")
+    for preset in PRESETS:
+        ours, traci = runs[f"ours_{preset}"], runs.get(f"traci_{preset}", [])
+        b = [r["step_s"] * 1e3 for r in ours]
+        ratio = [o["step_s"] / p["step_s"] for o, p in zip(ours, plain)]
+        added = [(o["step_s"] - p["step_s"]) / o["running"] * 1e6 for o, p in zip(ours, plain)]
+        floor = [o["floor_us"] for o in ours]
+        over_floor = [x / fl for x, fl in zip(added, floor)]
+        rss = [o["rss"] / o["running"] / 1024 for o in ours]
+        rss_added = [(o["rss"] - p["rss"]) / o["running"] / 1024 for o, p in zip(ours, plain)]
+        own = [o["own_bytes_per_vehicle"] for o in ours]
+        print(f"(b) ours, {preset:8s}: {med(b):8.2f} ms/step {spread(b, '{:.2f}')}, running "
+              f"{med([r['running'] for r in ours]):.0f}; b/a {med(ratio):.3f} {spread(ratio)}")
+        print(f"    added per vehicle-step {med(added):.3f} us {spread(added)}; call floor "
+              f"{med(floor):.3f} us {spread(floor)} (getSpeed "
+              f"{med([o['get_us'] for o in ours]):.3f} us per vehicle + "
+              f"{'setSpeed' if preset == 'paper' else 'setSpeedFactor'} "
+              f"{med([o['set_us'] for o in ours]):.3f} us x "
+              f"{med([o['sent_per_vehicle_step'] for o in ours]):.3f} sent per vehicle-step); "
+              f"added/floor {med(over_floor):.2f} {spread(over_floor, '{:.2f}')}")
+        if traci:
+            c_added = [(t["step_s"] * 1e3 - med(a)) / t["running"] * 1e3 for t in traci]
+            print(f"(c) naive TraCI, {preset:8s}: "
+                  f"{med([t['step_s'] * 1e3 for t in traci]):8.2f} ms/step; added per "
+                  f"vehicle-step {med(c_added):.2f} us {spread(c_added, '{:.2f}')} (the peer's "
+                  f"figure: {med(c_added) / med(added):.0f}x ours)")
+        print(f"    memory: peak RSS {med(rss):.1f} KiB per running vehicle {spread(rss, '{:.1f}')}"
+              f", {med(rss_added):+.2f} KiB over plain {spread(rss_added, '{:+.2f}')}; the "
+              f"controller's own arrays {med(own):.0f} B per vehicle")
+        print(f"    per-stage profile [us per vehicle-step] ({preset}):")
+        stage = {m: [o["stages_us"].get(m, 0.0) for o in ours] for m in WRAPPED}
+        total = 0.0
+        for label, methods in STAGES.items():
+            x = [sum(o["stages_us"].get(m, 0.0) for m in methods) for o in ours]
+            total += med(x)
+            print(f"      {label:50s} {med(x):7.3f} {spread(x)}")
+        other = [o["stages_us"]["step"] - sum(o["stages_us"].get(m, 0.0)
+                                              for ms in STAGES.values() for m in ms)
+                 for o in ours]
+        print(f"      {'rest of Controller.step':50s} {med(other):7.3f} {spread(other)}")
+        in_run = [o["step_s"] / o["running"] * 1e6 - o["stages_us"]["sumo_step"] for o in ours]
+        sess = [x - o["stages_us"]["step"] for x, o in zip(in_run, ours)]
+        print(f"      {'Session.step around the controller':50s} {med(sess):7.3f} {spread(sess)}")
+        print(f"      {'Controller.step':50s} {med(stage['step']):7.3f} {spread(stage['step'])}")
+        sumo_in = [o["stages_us"]["sumo_step"] for o in ours]
+        sumo_plain = [p["step_s"] / p["running"] * 1e6 for p in plain]
+        print(f"    in the same run: SUMO's own step {med(sumo_in):.3f} us per vehicle "
+              f"{spread(sumo_in)} (plain's {med(sumo_plain):.3f} {spread(sumo_plain)}), ours "
+              f"around it {med(in_run):.3f} us per vehicle-step {spread(in_run)}, "
+              f"{med([x / f for x, f in zip(in_run, floor)]):.2f}x the floor")
+        targets.append((f"controller_over_plain_{size}_{preset}", med(ratio),
+                        f"<= {TARGET_RATIO[size]}", med(ratio) <= TARGET_RATIO[size]))
+        targets.append((f"added_over_call_floor_{size}_{preset}", med(over_floor),
+                        f"<= {TARGET_FLOOR_X}", med(over_floor) <= TARGET_FLOOR_X))
+        targets.append((f"controller_arrays_bytes_per_vehicle_{size}_{preset}", med(own),
+                        f"< {TARGET_ARRAY_BYTES}", med(own) < TARGET_ARRAY_BYTES))
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="*", default=list(SIZES))
-    ap.add_argument("--repeats", type=int, default=3,
-                    help="plain and ours are measured this often, interleaved; the fastest counts")
-    ap.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
+    ap.add_argument("--repeats", type=int, default=5, help="interleaved fresh-process repeats")
+    ap.add_argument("--no-traci", action="store_true", help="leave out (c)")
+    ap.add_argument("--state-dir", type=Path, help="keep the grids and their warmed-up states "
+                    "here, and reuse them when there (the code compared doesn't change them)")
+    ap.add_argument("--child", nargs="+", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:
-        mode, size, cfg_dir = args.child
-        print(json.dumps(child(mode, int(size), Path(cfg_dir))))
+        what, *rest = args.child
+        if what == "warm":
+            r = child_warm(int(rest[0]), Path(rest[1]))
+        elif what == "traci":
+            r = child_traci(rest[0], int(rest[1]), Path(rest[2]))
+        else:
+            r = child(what, rest[0], int(rest[1]), Path(rest[2]))
+        print(json.dumps(r))
         return 0
+    import libsumo
     from gridgen import make_grid
-    targets = []
-    print("mode per-step wall times [ms]; (c) TraCI pinned to one core (client and server)")
-    print(f"{'target':>7} {'running':>9} {'(a) plain':>10} {'(b) ours':>10} {'(c) traci':>10} "
-          f"{'b/a':>6} {'(c-a)/(b-a)':>12}")
+    t_start = time.monotonic()
+    print(f"libsumo {libsumo.getVersion()[1]}, {os.cpu_count()} cores, load average at start "
+          f"{os.getloadavg()[0]:.2f}")
+    targets: list = []
+    loads: list = []
     with tempfile.TemporaryDirectory() as tmp:
         for size in args.sizes:
-            junctions, vph, warm, k = SIZES[size]
-            d = Path(tmp) / f"g{size}"
-            make_grid(d, junctions=junctions, vehicles_per_hour=vph, end_s=warm + k + 10)
-            runs = {"plain": [], "ours": []}
-            for _ in range(args.repeats):  # interleaved, so drifts in machine load hit both
-                for m in runs:
-                    runs[m].append(measure(m, size, d))
-            # the least disturbed of the repeats counts (as timeit does): noise only adds time
-            r = {m: min(v, key=lambda x: x["wall_s"]) for m, v in runs.items()}
-            r["traci"] = measure("traci", size, d)  # two orders slower: once is enough
-            a, b, c = (r[m]["wall_s"] / r[m]["steps"] * 1e3 for m in ("plain", "ours", "traci"))
-            ratio, traci_x = b / a, (c - a) / (b - a) if b > a else float("inf")
-            print(f"{size:>7} {r['ours']['mean_running']:>9.0f} {a:>10.2f} {b:>10.2f} {c:>10.2f} "
-                  f"{ratio:>6.3f} {traci_x:>12.1f}   (running: plain "
-                  f"{r['plain']['mean_running']:.0f}, traci {r['traci']['mean_running']:.0f})")
-            if size >= 1000:
-                targets.append((f"controller_over_plain_{size}", ratio, f"<= {TARGET_RATIO}",
-                                ratio <= TARGET_RATIO))
-                targets.append((f"traci_added_over_ours_added_{size}", traci_x,
-                                f">= {TARGET_TRACI:g}", traci_x >= TARGET_TRACI))
-    if any(x == float("inf") for _, x, _, _ in targets):
-        print("(inf: our controller added no measurable time over plain stepping there)")
+            junctions, vph, flows, *_ = SIZES[size]
+            d = (args.state_dir or Path(tmp)) / f"g{size}"
+            if not (d / "state.xml.gz").is_file():
+                make_grid(d, junctions=junctions, vehicles_per_hour=vph, end_s=3000)
+                if flows is not None:  # more origins than gridgen's 60, to fill a large grid
+                    _more_flows(d, vph, flows, end_s=3000)
+                measure(["warm", str(size), str(d)])
+            modes = [("plain", "paper"), *(("ours", p) for p in PRESETS)]
+            if not args.no_traci:
+                modes += [("traci", p) for p in PRESETS]
+            runs = defaultdict(list)
+            for rep in range(args.repeats):  # interleaved, the order rotating
+                for mode, preset in modes[rep % len(modes):] + modes[:rep % len(modes)]:
+                    if mode == "traci":
+                        r = measure(["traci", preset, str(size), str(d)])
+                    else:
+                        r = measure([mode, preset, str(size), str(d)])
+                    loads.append(r["load"])
+                    runs[mode if mode == "plain" else f"{mode}_{preset}"].append(r)
+            report_size(size, runs, targets)
+    print(f"\nload average (1 min) during the runs: median {med(loads):.2f}, max {max(loads):.2f} "
+          f"on {os.cpu_count()} cores; bench took {time.monotonic() - t_start:.0f} s")
     for name, x, target, ok in targets:
         print(f"TARGET {name}: measured {x:.3f}, target {target}, {'met' if ok else 'missed'}")
     return 0

@@ -167,3 +167,69 @@ def test_only_changed_commands_are_sent(observed):
             if vid in last and np.isfinite(last[vid]):
                 assert abs(value - last[vid]) > ctl_mod.COMMAND_TOLERANCE_M_S
     assert sent > 100
+
+
+def test_the_fleet_blocks_behave_as_plain_arrays():
+    """The fleet's preallocated blocks hold what per-column arrays would, through random
+    departures and arrivals (few and many at once), in the same row order."""
+    from sumo_mobility.simulation.fleet import COLUMNS, Fleet
+    rng = np.random.default_rng(5)
+    f, ref, ids_ref, count = Fleet(), {k: np.zeros((0,) + s, d)
+                                       for k, (d, s) in COLUMNS.items()}, [], 0
+    for _ in range(120):
+        k = int(rng.integers(0, 40))
+        ids = [f"v{count + i}" for i in range(k)]
+        count += k
+        vals = {c: (rng.random((k,) + s) * 10).astype(d) for c, (d, s) in COLUMNS.items()}
+        f.append(ids, **vals)
+        ids_ref += ids
+        ref = {c: np.concatenate([ref[c], vals[c]]) for c in ref}
+        if len(f):
+            mask = np.ones(len(f), bool)
+            mask[rng.choice(len(f), min(int(rng.choice([0, 1, 3, 20, 70])), len(f)),
+                            replace=False)] = False
+            f.keep(mask)
+            ids_ref = [v for v, m in zip(ids_ref, mask) if m]
+            ref = {c: a[mask] for c, a in ref.items()}
+        assert f.ids == ids_ref
+        for c in ref:
+            np.testing.assert_array_equal(getattr(f, c), ref[c])
+        some = [ids_ref[i] for i in rng.choice(len(ids_ref), min(5, len(ids_ref)),
+                                               replace=False)]
+        assert f.rows_of(some + ["not running"]).tolist() == [ids_ref.index(v) for v in some]
+    f.odo += 1.0
+    np.testing.assert_array_equal(f.odo, ref["odo"] + 1.0)
+    f.odo = ref["odo"] * 2
+    np.testing.assert_array_equal(f.odo, ref["odo"] * 2)
+
+
+def test_one_physical_model_as_scalars_is_the_gather_bit_for_bit():
+    """With one physical model, the controller passes its parameters as scalars: the road
+    load, the energy and the speed factors come out the same, bit for bit, as gathered."""
+    from sumo_mobility.model import presets
+    from sumo_mobility.model import roadload as rl
+    road = rl.RoadArrays.of([presets.get("physical", "car").road])
+    rng = np.random.default_rng(2)
+    n = 5000
+    v0, v1 = rng.uniform(0, 30, n), rng.uniform(0, 30, n)
+    dx, iri, grade = 0.5 * (v0 + v1), rng.uniform(0, 12, n), rng.uniform(-0.08, 0.08, n)
+    gathered, scalars = road.take(np.zeros(n, int)), ctl_mod._OneRoad(road, 0)
+    for a, b in zip(rl.tractive_energy_J(gathered, v0, v1, dx, iri, grade, 1.0),
+                    rl.tractive_energy_J(scalars, v0, v1, dx, iri, grade, 1.0)):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(rl.fuel_l(gathered, dx), rl.fuel_l(scalars, dx))
+    np.testing.assert_array_equal(rl.desired_speed_factor(gathered, iri, v1, 1.0),
+                                  rl.desired_speed_factor(scalars.take(None), iri, v1, 1.0))
+    np.testing.assert_array_equal(rl.top_speed_m_s(gathered, iri, grade, 1.0),
+                                  rl.top_speed_m_s(scalars, iri, grade, 1.0))
+
+
+def test_the_per_vehicle_calls_are_libsumos_own(observed):
+    """The controller calls libsumo's SWIG functions (the Python wrappers only forward)."""
+    session, _, _ = observed
+    import libsumo
+    ctl = session.ctl
+    assert ctl._get_speed is libsumo._libsumo.vehicle_getSpeed
+    assert ctl._set_speed is libsumo._libsumo.vehicle_setSpeed
+    vid = ctl.fleet.ids[0]
+    assert ctl._get_speed(vid) == libsumo.vehicle.getSpeed(vid)

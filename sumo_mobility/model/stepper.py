@@ -12,6 +12,7 @@ pole of the mobility model sits near −IRI and the governor's near −10 s⁻¹
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Sequence
 
 import numpy as np
@@ -78,8 +79,8 @@ class DiscreteBank:
         return cls(tuple(models), iri, ped, float(dt_s), phi.reshape(-1, n, n),
                    gamma.reshape(-1, n))
 
-    @property
-    def _unit_grid(self) -> bool:
+    @cached_property
+    def _unit_grid(self) -> bool:  # the levels never change: worked out once
         ped = self.pedal_levels
         return ped.size > 2 and ped[0] == 0.0 and bool(np.all(np.diff(ped) == 1.0))
 

@@ -26,6 +26,8 @@ physics say so).
 
 from __future__ import annotations
 
+from dataclasses import fields
+
 import numpy as np
 import pandas as pd
 
@@ -63,6 +65,28 @@ INSIDE_TOLERANCE_M = 1e-6
 DRIVER_PEDAL_STEP_N = 1.0
 
 
+def sumo_call(lib, domain: str, name: str):
+    """The function behind ``lib.<domain>.<name>``: libsumo's own binding where there is
+    one (``libsumo.vehicle.getSpeed`` is a Python wrapper around
+    ``libsumo._libsumo.vehicle_getSpeed``; called per vehicle and step, the wrapper costs
+    about a fifth of the call), else the API's function (TraCI, for sumo-gui)."""
+    raw = getattr(getattr(lib, "_libsumo", None), f"{domain}_{name}", None)
+    return raw if callable(raw) else getattr(getattr(lib, domain), name)
+
+
+class _OneRoad:
+    """The road-load parameters of one model for every vehicle: each field a scalar, which
+    broadcasts to the same values elementwise as the gather of :meth:`RoadArrays.take`
+    would give (so the same results, bit for bit), without the gathers."""
+
+    def __init__(self, arrays: rl.RoadArrays, index: int):
+        for field in fields(arrays):
+            setattr(self, field.name, getattr(arrays, field.name)[index])
+
+    def take(self, index) -> "_OneRoad":
+        return self
+
+
 class Controller:
     """The per-step work of one run, holding the fleet and the precomputed tables."""
 
@@ -95,11 +119,18 @@ class Controller:
         #: part [J], fuel [l]
         self.energy = {k: np.zeros((n_edges, n_cls))
                        for k in ("distance_m", "time_s", "wheel_J", "roughness_J", "fuel_l")}
+        self._energy_flat = {k: a.reshape(-1) for k, a in self.energy.items()}  # views
         self.driven_by = dict.fromkeys(MODE_NAMES, 0)  # departures by who drives them
         self.record = False  # keep this step's commands for the observers
         self.sent: list[tuple[str, str, float]] = []  # (kind, vehicle, value) this step
         self.ballistic = False
         self.logger = None
+        # the per-vehicle calls of every step, bound once
+        self._get_speed = sumo_call(lib, "vehicle", "getSpeed")
+        self._set_speed = sumo_call(lib, "vehicle", "setSpeed")
+        self._get_route_index = sumo_call(lib, "vehicle", "getRouteIndex")
+        self._get_lane_position = sumo_call(lib, "vehicle", "getLanePosition")
+        self._get_lane_id = sumo_call(lib, "vehicle", "getLaneID")
 
     def declared_models(self) -> list:
         """The models the scenario names (physical ones as their class defaults)."""
@@ -189,6 +220,12 @@ class Controller:
         if model not in self.phys_models:
             self.phys_models.append(model)
             self.road = rl.RoadArrays.of([p.road for p in self.phys_models])
+            self._one_road = _OneRoad(self.road, 0)
+            # the speed each model can hold on each edge depends on the edge alone: once
+            net, ref = self.net, self.s.iri_reference_m_per_km
+            self.phys_top = np.array([rl.top_speed_m_s(_OneRoad(self.road, m), net.iri,
+                                                       net.grade, ref)
+                                      for m in range(len(self.phys_models))])
             self.phys_class = np.array([VEHICLE_CLASSES.index(p.road.vehicle_class)
                                         for p in self.phys_models])
             self.phys_gain = np.array([p.chain_static_gain for p in self.phys_models])
@@ -250,7 +287,7 @@ class Controller:
         z = np.zeros((n, N_STATES))
         cols = {k: np.zeros(n) for k in ("mode", "model", "pedal", "pedal_const", "v_prev",
                                          "entry_odo", "end_odo", "v_max", "speed_factor",
-                                         "route_index", "edge", "sampled")}
+                                         "route_index", "edge", "sampled", "corridors")}
         for i, vid in enumerate(ids):
             self._depart_one(i, vid, t_state, z, cols)
         self.fleet.append(list(ids), z=z, v_sent=np.full(n, np.nan), odo=np.zeros(n),
@@ -284,8 +321,10 @@ class Controller:
         z[i, SPEED] = speed
         if mode == PAPER and speed > 0:  # entering moving, the engine is already loaded
             z[i, :3] = chain_steady_state(self.models[model], pedal)
-        self.route_corridors[vid] = self._corridors_of(vid, route, ri, pos, t_state, vtype,
-                                                       pedal if mode == PAPER else None, vclass)
+        mine = self._corridors_of(vid, route, ri, pos, t_state, vtype,
+                                  pedal if mode == PAPER else None, vclass)
+        self.route_corridors[vid] = mine
+        cols["corridors"][i] = bool(mine)
         if self.logger is not None:
             cols["sampled"][i] = self.logger.wants_series(vid)
         if mode == PAPER:
@@ -317,16 +356,18 @@ class Controller:
         rows = f.rows_of(gone)
         mask = np.ones(len(f), bool)
         mask[rows] = False
-        for i in rows:
+        for i in rows[f.corridors[rows]].tolist():  # only a corridor's vehicle has exits
             self._exit_on_arrival(i, t0)
         if self.logger is not None:
             for i in rows[f.sampled[rows]]:
                 self.logger.flush_series(f.ids[i])
+        routes, route_corridors, types, trav = (self.routes, self.route_corridors, self.types,
+                                                self.trav)
         for vid in gone:
-            self.routes.pop(vid, None)
-            self.route_corridors.pop(vid, None)
-            self.types.pop(vid, None)
-            self.trav.abandon(vid)
+            routes.pop(vid, None)
+            types.pop(vid, None)
+            if route_corridors.pop(vid, None):  # no corridor, no traversal to abandon
+                trav.abandon(vid)
         self.fleet.keep(mask)
 
     def _exit_on_arrival(self, i: int, t0: float) -> None:
@@ -353,8 +394,7 @@ class Controller:
         """Each running vehicle's speed after SUMO's step [m/s] and the distance it moved
         [m] (SUMO's own position update); the odometers advance by it."""
         f = self.fleet
-        get = self.lib.vehicle.getSpeed
-        speeds = np.array([get(v) for v in f.ids], float)
+        speeds = np.fromiter(map(self._get_speed, f.ids), float, len(f))
         moved = (0.5 * (speeds + f.v_prev) if self.ballistic else speeds) * self.dt
         f.odo += moved
         return speeds, moved
@@ -365,35 +405,55 @@ class Controller:
         only for those), dating corridor entries and exits within the step."""
         f = self.fleet
         crossed = np.flatnonzero(~f.polling & (f.odo >= f.end_odo))
-        for i in crossed:
-            vid = self.fleet.ids[i]
-            for ci, _k0, k1 in self.route_corridors.get(vid, ()):
-                if f.route_index[i] == k1:
-                    self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i], f.odo[i]),
-                                   f.end_odo[i])
-        f.polling[crossed] = True
+        if crossed.size:
+            for i in crossed[f.corridors[crossed]].tolist():  # a corridor's last edge left
+                vid = f.ids[i]
+                for ci, _k0, k1 in self.route_corridors[vid]:
+                    if f.route_index[i] == k1:
+                        self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i],
+                                                              f.odo[i]), f.end_odo[i])
+            f.polling[crossed] = True
         poll = np.flatnonzero(f.polling)
         if poll.size:
-            get = self.lib.vehicle.getRouteIndex
-            for i in poll:
-                vid = f.ids[i]
-                r1 = get(vid)
-                if r1 != f.route_index[i] and r1 >= 0:
-                    self._route_advanced(i, vid, int(f.route_index[i]), r1, t0, odo0[i])
+            ids = f.ids
+            r1 = np.fromiter(map(self._get_route_index, [ids[i] for i in poll.tolist()]),
+                             np.int64, poll.size)
+            advanced = (r1 != f.route_index[poll]) & (r1 >= 0)
+            if advanced.any():
+                self._routes_advanced(poll[advanced], r1[advanced], t0, odo0)
 
-    def _route_advanced(self, i: int, vid: str, r0: int, r1: int, t0: float, odo0: float) -> None:
-        """The front moved from route edge r0 onto r1 during the step ending now."""
-        f, net, V = self.fleet, self.net, self.lib.vehicle
-        pos = V.getLanePosition(vid)
-        lane_len = net.lane_length.get(V.getLaneID(vid))
-        route = self.routes[vid]
-        odo = f.odo[i]
+    def _routes_advanced(self, rows: np.ndarray, r1: np.ndarray, t0: float,
+                         odo0: np.ndarray) -> None:
+        """The fronts of vehicles ``rows`` moved onto route edges ``r1`` during the step
+        ending now: their new edge, where they entered it and where they leave it."""
+        f, net = self.fleet, self.net
+        ids = [f.ids[i] for i in rows.tolist()]
+        n = len(ids)
+        pos = np.fromiter(map(self._get_lane_position, ids), float, n)
+        lanes = list(map(self._get_lane_id, ids))
+        routes = self.routes
+        edge = np.fromiter(map(lambda v, r: routes[v][r], ids, r1.tolist()), np.int64, n)
+        # the lane's length, or the edge's where the lane isn't a known one
+        lane_len = np.fromiter(map(net.lane_length.get, lanes, net.length[edge].tolist()),
+                               float, n)
+        odo = f.odo[rows]
         entry = odo - pos
-        f.route_index[i], f.edge[i] = r1, route[r1]
-        f.entry_odo[i] = entry
-        f.end_odo[i] = entry + (lane_len if lane_len is not None else net.length[route[r1]])
-        f.polling[i] = False
-        for ci, k0, k1 in self.route_corridors.get(vid, ()):
+        r0 = f.route_index[rows]
+        f.route_index[rows], f.edge[rows] = r1, edge
+        f.entry_odo[rows] = entry
+        f.end_odo[rows] = entry + lane_len
+        f.polling[rows] = False
+        for k in np.flatnonzero(f.corridors[rows]).tolist():
+            self._corridor_events(int(rows[k]), ids[k], int(r0[k]), int(r1[k]), t0,
+                                  odo0[rows[k]], entry[k], odo[k])
+
+    def _corridor_events(self, i: int, vid: str, r0: int, r1: int, t0: float, odo0: float,
+                         entry: float, odo: float) -> None:
+        """Corridor entries and exits of vehicle row ``i``, whose front moved from route
+        edge r0 onto r1 (entering it at odometer ``entry``) in the step ending now."""
+        f, net = self.fleet, self.net
+        route = self.routes[vid]
+        for ci, k0, k1 in self.route_corridors[vid]:
             if r0 < k0 <= r1:  # entered the corridor's first edge (maybe skipped past it)
                 back = net.length[route[k0:r1]].sum()
                 self.trav.enter(vid, ci, self._time_at(entry - back, t0, odo0, odo), entry - back,
@@ -489,13 +549,15 @@ class Controller:
         """``setSpeed`` where the command changed (it persists in SUMO)."""
         f = self.fleet
         send = np.flatnonzero(~(np.abs(cmd - f.v_sent[rows]) <= COMMAND_TOLERANCE_M_S))
-        which = np.arange(len(f))[rows][send]
-        set_speed, ids = self.lib.vehicle.setSpeed, f.ids
-        for i, c in zip(which, cmd[send]):
-            set_speed(ids[i], c)
-        f.v_sent[which] = cmd[send]
+        which = send if isinstance(rows, slice) else rows[send]  # rows: an index or all
+        value = cmd[send]
+        ids = f.ids
+        who, what = [ids[i] for i in which.tolist()], value.tolist()
+        for _ in map(self._set_speed, who, what):
+            pass
+        f.v_sent[which] = value
         if self.record:
-            self.sent += [("speed", ids[i], float(c)) for i, c in zip(which, cmd[send])]
+            self.sent += [("speed", v, c) for v, c in zip(who, what)]
         return send.size
 
     def physical_stage(self, rows: np.ndarray, speeds: np.ndarray, moved: np.ndarray) -> int:
@@ -508,7 +570,8 @@ class Controller:
         """
         f = self.fleet
         model, edge = f.model[rows], f.edge[rows]
-        road = self.road.take(model)
+        # one physical model (the usual case): its parameters as scalars, broadcast
+        road = self._one_road if len(self.phys_models) == 1 else self.road.take(model)
         iri, grade = self.iri_under(edge), self.net.grade[edge]
         force = self.book_energy(rows, model, edge, road, speeds, moved, iri, grade)
         f.ft[rows] = force
@@ -521,13 +584,14 @@ class Controller:
         f, ref = self.fleet, self.s.iri_reference_m_per_km
         v0, v1, dx = f.v_prev[rows], speeds[rows], moved[rows]
         force, work, rough = rl.tractive_energy_J(road, v0, v1, dx, iri, grade, ref)
-        cls = self.phys_class[model]
-        acc = self.energy
-        np.add.at(acc["distance_m"], (edge, cls), dx)
-        np.add.at(acc["time_s"], (edge, cls), self.s.step_length_s)  # queued ones too
-        np.add.at(acc["wheel_J"], (edge, cls), work)
-        np.add.at(acc["roughness_J"], (edge, cls), rough)
-        np.add.at(acc["fuel_l"], (edge, cls), rl.fuel_l(road, work))
+        # by the flat index of (edge, class): np.add.at's fast path, in the same order
+        key = edge * len(VEHICLE_CLASSES) + self.phys_class[model]
+        acc = self._energy_flat
+        np.add.at(acc["distance_m"], key, dx)
+        np.add.at(acc["time_s"], key, self.s.step_length_s)  # queued ones too
+        np.add.at(acc["wheel_J"], key, work)
+        np.add.at(acc["roughness_J"], key, rough)
+        np.add.at(acc["fuel_l"], key, rl.fuel_l(road, work))
         return force
 
     def send_speed_factors(self, rows, road, edge, iri, grade) -> int:
@@ -549,7 +613,7 @@ class Controller:
         mine = road.take(new)
         ref = self.s.iri_reference_m_per_km
         v_des = v_base * rl.desired_speed_factor(mine, iri[new], v_base, ref)
-        v_des = np.minimum(v_des, rl.top_speed_m_s(mine, iri[new], grade[new], ref))
+        v_des = np.minimum(v_des, self.phys_top[f.model[r], e])  # rl.top_speed_m_s per edge
         sf = np.where(v_des < v_base, v_des / lane, sf0)
         f.sf_edge[r] = e
         now = np.where(np.isnan(f.sf_sent[r]), sf0, f.sf_sent[r])

@@ -2,6 +2,14 @@
 
 Rows are appended when vehicles depart and dropped when they arrive, so the
 arrays hold exactly the running vehicles and never grow over a long run.
+
+The columns live in a few preallocated blocks, one per dtype (the model states ``z`` in
+one of their own), that grow by doubling: a departure writes into the spare rows, an
+arrival compacts each block with one gather (the order of the rows is kept).  Each
+column, read as ``fleet.odo``, is a contiguous view of its block's first ``len(fleet)``
+entries; assigning to it (``fleet.odo = x``, ``fleet.odo += x``) writes into the block.
+A view read before an ``append`` or ``keep`` is stale after it (take a ``.copy()`` to keep
+a snapshot).
 """
 
 from __future__ import annotations
@@ -35,27 +43,71 @@ COLUMNS = {
     "ft": (np.float64, ()),  # tractive force over the last step [N]
     "sf_sent": (np.float64, ()),  # speed factor last sent (physical mode; NaN: none)
     "sf_edge": (np.int64, ()),  # the edge that speed factor was chosen for (-1: none)
+    "corridors": (np.bool_, ()),  # its route runs a corridor (events to record)
 }
+#: the scalar columns of each block, in block order (``z`` has a block of its own)
+_BLOCKS = {dt: [k for k, (d, shape) in COLUMNS.items() if d is dt and shape == ()]
+           for dt in (np.float64, np.int64, np.bool_)}
+_SERIAL = "_serial"  # departure order, internal: the rows are always sorted by it
+_BLOCKS[np.int64].append(_SERIAL)
+_INITIAL_CAPACITY = 64
 
 
 class Fleet:
     def __init__(self):
-        self.ids: list[str] = []
-        self.cols = {k: np.zeros((0,) + shape, dtype) for k, (dtype, shape) in COLUMNS.items()}
+        d = self.__dict__
+        d["ids"] = []
+        d["_n"] = 0
+        d["_cap"] = 0
+        d["_next_serial"] = 0
+        d["_serial_of"] = {}  # vehicle id → its serial (departure order)
+        d["_blocks"] = {}
+        self._allocate(_INITIAL_CAPACITY)
 
+    # -- storage ---------------------------------------------------------------------------
+    def _allocate(self, cap: int) -> None:
+        """Blocks of ``cap`` rows, the running rows copied over; the views rebuilt."""
+        n, old = self._n, self._blocks
+        new = {"z": np.zeros((cap, N_STATES))}
+        for dt, names in _BLOCKS.items():
+            new[dt] = np.zeros((len(names), cap), dt)
+        for key, blk in old.items():
+            if key == "z":
+                new[key][:n] = blk[:n]
+            else:
+                new[key][:, :n] = blk[:, :n]
+        self.__dict__["_blocks"] = new
+        self.__dict__["_cap"] = cap
+        self._views()
+
+    def _views(self) -> None:
+        """The column views of the first ``len(self)`` rows, as instance attributes."""
+        d, n, blocks = self.__dict__, self._n, self._blocks
+        d["z"] = blocks["z"][:n]
+        for dt, names in _BLOCKS.items():
+            blk = blocks[dt]
+            for j, name in enumerate(names):
+                d[name] = blk[j, :n]
+
+    def nbytes(self) -> int:
+        """Bytes the fleet's arrays hold (capacity included)."""
+        return sum(b.nbytes for b in self._blocks.values())
+
+    # -- the public interface ---------------------------------------------------------------
     def __len__(self) -> int:
-        return len(self.ids)
+        return self._n
 
-    def __getattr__(self, name):
-        try:
-            return self.__dict__["cols"][name]
-        except KeyError:
-            raise AttributeError(name) from None
+    @property
+    def cols(self) -> dict:
+        """Every column by name (views of the running rows)."""
+        return {k: self.__dict__[k] for k in COLUMNS}
 
     def __setattr__(self, name, value):
-        # in-place updates (f.odo += x) come back through here and must land in the columns
+        # f.odo = x writes into the block; f.odo += x comes back here with the view itself
         if name in COLUMNS:
-            self.__dict__["cols"][name] = value
+            view = self.__dict__[name]
+            if value is not view:
+                view[...] = value
         else:
             super().__setattr__(name, value)
 
@@ -63,18 +115,66 @@ class Fleet:
         missing = set(COLUMNS) - set(values)
         if missing:
             raise ValueError(f"Fleet.append: missing columns {sorted(missing)}")
+        k = len(ids)
+        n0 = self._n
+        n1 = n0 + k
+        if n1 > self._cap:
+            self._allocate(max(2 * self._cap, n1))
+        blocks = self._blocks
+        for name, v in values.items():
+            dtype, shape = COLUMNS[name]
+            arr = np.asarray(v, dtype).reshape((k,) + shape)
+            if name == "z":
+                blocks["z"][n0:n1] = arr
+            else:
+                blocks[dtype][_BLOCKS[dtype].index(name), n0:n1] = arr
+        s0 = self._next_serial
+        blocks[np.int64][-1, n0:n1] = np.arange(s0, s0 + k)
+        self._serial_of.update(zip(ids, range(s0, s0 + k)))
+        self.__dict__["_next_serial"] = s0 + k
         self.ids.extend(ids)
-        for k, v in values.items():
-            dtype, shape = COLUMNS[k]
-            arr = np.asarray(v, dtype).reshape((len(ids),) + shape)
-            self.cols[k] = np.concatenate([self.cols[k], arr])
+        self.__dict__["_n"] = n1
+        self._views()
 
     def rows_of(self, ids) -> np.ndarray:
         """Row of each id (ids not in the fleet are skipped)."""
-        where = dict(zip(self.ids, range(len(self.ids))))
-        return np.fromiter((where[v] for v in ids if v in where), np.int64)
+        serial_of = self._serial_of
+        wanted = np.fromiter((serial_of[v] for v in ids if v in serial_of), np.int64)
+        return np.searchsorted(self.__dict__[_SERIAL], wanted)
 
     def keep(self, mask: np.ndarray) -> None:
-        self.ids = list(compress(self.ids, mask))
-        for k in self.cols:
-            self.cols[k] = self.cols[k][mask]
+        mask = np.asarray(mask, bool)
+        keep = np.flatnonzero(mask)
+        m, n = keep.size, self._n
+        if m == n:
+            return
+        ids, serial_of = self.ids, self._serial_of
+        if n - m < 64:  # a step's arrivals: delete them from the list, last first
+            for i in np.flatnonzero(~mask)[::-1].tolist():
+                del serial_of[ids[i]]
+                del ids[i]
+        else:
+            for vid in compress(ids, ~mask):
+                del serial_of[vid]
+            ids[:] = compress(ids, mask)
+        gone = np.flatnonzero(~mask)
+        if gone.size <= 16:  # a step's few arrivals: the runs between them slide down
+            starts = (gone + 1).tolist()
+            ends = gone[1:].tolist() + [n]
+            at = int(gone[0])
+            for a, b in zip(starts, ends):
+                if b > a:
+                    for key, blk in self._blocks.items():
+                        if key == "z":
+                            blk[at:at + b - a] = blk[a:b]
+                        else:
+                            blk[:, at:at + b - a] = blk[:, a:b]
+                    at += b - a
+        else:
+            for key, blk in self._blocks.items():
+                if key == "z":
+                    blk[:m] = blk[keep]
+                else:
+                    blk[:, :m] = blk[:, keep]
+        self.__dict__["_n"] = m
+        self._views()
