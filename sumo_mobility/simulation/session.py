@@ -227,6 +227,9 @@ class Session:
         if not self.started:
             self.start()
         self.stats.start_s = time.perf_counter() - wall0
+        # the wall-clock moment of the first simulationStep, for a batch's start-up measure
+        # (an attribute beside the fields: not written to run_stats.json)
+        self.stats.first_step_at = time.time()
         try:
             while not self.done():
                 self.step()

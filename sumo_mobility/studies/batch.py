@@ -54,6 +54,7 @@ from ..scenario import closure, provenance
 from ..scenario import sweep as swp
 from ..scenario.scenario_file import ScenarioError
 from ..simulation import lockfile
+from .forkserver import ForkServer, ForkServerError
 from .worker import HEARTBEAT_FILE, write_json
 
 VERSIONS_FILE = "versions.json"  # the versions that made the folder's runs
@@ -87,6 +88,9 @@ class BatchResult:
     #: on a Dask cluster: what was sent (``blobs``, ``blob_bytes``: the distinct input files,
     #: once each; ``task_bytes``: each run's spec and file list, pickled)
     shipped: dict | None = None
+    #: a local batch: how long its fork server took to start (imports, once) [s]; None
+    #: where runs started as processes of their own (Dask, ``fork_server=False``, no fork)
+    fork_server_s: float | None = None
 
     @property
     def failed(self) -> int:
@@ -130,18 +134,27 @@ class Children:
 
 
 def execute(spec: dict, work: Path, timeout_s: float | None, stall_s: float = swp.STALL_S,
-            children: Children | None = None) -> dict:
-    """Run ``spec`` in a fresh Python process writing into ``work``; wait for it to end,
-    for at most ``timeout_s`` (None: no limit) and for as long as it shows signs of life:
-    a run whose heartbeat (see :mod:`sumo_mobility.studies.worker`) stops for ``stall_s`` is
-    killed."""
+            children: Children | None = None, server: ForkServer | None = None) -> dict:
+    """Run ``spec`` in a process of its own writing into ``work``: a fork of ``server``
+    (:mod:`sumo_mobility.studies.forkserver`), else a fresh Python process.  Wait for it to
+    end, for at most ``timeout_s`` (None: no limit) and for as long as it shows signs of
+    life: a run whose heartbeat (see :mod:`sumo_mobility.studies.worker`) stops for
+    ``stall_s`` is killed."""
+    dispatched = time.time()  # the run's start-up is counted from here
     (work / "spec.json").write_text(json.dumps(spec, indent=2) + "\n")
-    cmd = [sys.executable, "-m", "sumo_mobility.studies.worker", str(work / "spec.json"), str(work),
-           repr(time.time()), str(os.getpid())]
+    argv = [str(work / "spec.json"), str(work), repr(dispatched)]
     t0 = time.perf_counter()
     with open(work / "stderr.txt", "wb") as err:
-        p = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=err,
-                             env=_one_thread_env())
+        p = None
+        if server is not None:
+            try:
+                p = server.start(argv)
+            except ForkServerError:  # gone: this run and the rest start as before
+                p = None
+        if p is None:
+            p = subprocess.Popen([sys.executable, "-m", "sumo_mobility.studies.worker", *argv,
+                                  str(os.getpid())], cwd=work, stdout=subprocess.DEVNULL,
+                                 stderr=err, env=_one_thread_env())
         if children is not None:
             children.add(p)
         try:
@@ -156,7 +169,7 @@ def execute(spec: dict, work: Path, timeout_s: float | None, stall_s: float = sw
             "stall_s": stall_s, "duration_s": time.perf_counter() - t0}
 
 
-def _wait_alive(p: subprocess.Popen, beat: Path, t0: float, timeout_s: float | None,
+def _wait_alive(p, beat: Path, t0: float, timeout_s: float | None,
                 stall_s: float) -> tuple[int, str | None]:
     """(exit status, None) when the run ended by itself; else it is killed and the reason
     is "timed out" or "stalled".
@@ -444,12 +457,15 @@ def _error_text(work: Path, outcome: dict) -> str:
 
 def run_batch(sweep, out=None, *, jobs: int | None = None, scheduler: str | None = None,
               resume: bool = False, progress: bool = False, set_values=(),
-              connect_timeout_s: float = 20.0, any_version: bool = False) -> BatchResult:
+              connect_timeout_s: float = 20.0, any_version: bool = False,
+              fork_server: bool = True) -> BatchResult:
     """Run every run of a sweep (a path or a :class:`~sumo_mobility.scenario.sweep.Sweep`).
 
     ``jobs`` processes at a time on this machine (default: the number of cores), or on the
     Dask cluster at ``scheduler`` (``tcp://host:port``).  Returns the manifest and the
     results table, which are also written to ``out`` (default ``out/<sweep name>``).
+    A local run is a fork of the batch's fork server (:mod:`.forkserver`; Linux), or with
+    ``fork_server=False`` a fresh Python process, as Dask workers start theirs.
     """
     check_jobs(jobs)
     sw = sweep if isinstance(sweep, swp.Sweep) else swp.load(sweep, set_values)
@@ -466,15 +482,16 @@ def run_batch(sweep, out=None, *, jobs: int | None = None, scheduler: str | None
         todo = [r for r in todo if not r.error]
         bar = _Progress(len(sw.runs), skipped, len(sw.runs) - skipped - len(todo), sw.name,
                         progress)
-        shipped = None
+        shipped = server_s = None
         try:
             _check_free_space(folder.root)
             if scheduler:
                 shipped = _run_on_dask(todo, folder, scheduler, (sw.timeout_s, sw.stall_s),
                                        bar, connect_timeout_s)
             else:
-                _run_here(todo, folder, jobs if jobs is not None else os.cpu_count() or 1,
-                          sw.timeout_s, sw.stall_s, bar)
+                server_s = _run_here(todo, folder,
+                                     jobs if jobs is not None else os.cpu_count() or 1,
+                                     sw.timeout_s, sw.stall_s, bar, fork_server)
         finally:
             bar.close()
         manifest, results = tables(folder.root, sw)
@@ -487,7 +504,7 @@ def run_batch(sweep, out=None, *, jobs: int | None = None, scheduler: str | None
     finally:
         folder.unlock()
     return BatchResult(folder.root, manifest, results, ran=len(todo), skipped=skipped,
-                       shipped=shipped)
+                       shipped=shipped, fork_server_s=server_s)
 
 
 def _check_free_space(root: Path) -> None:
@@ -501,27 +518,49 @@ def _check_free_space(root: Path) -> None:
                          f"Nothing has run.")
 
 
-def _run_here(todo, folder: Folder, jobs: int, timeout_s, stall_s, bar) -> None:
+def _run_here(todo, folder: Folder, jobs: int, timeout_s, stall_s, bar,
+              fork_server: bool = True) -> float | None:
+    """The runs on this machine, ``jobs`` at a time; returns the fork server's start-up
+    [s] (None: none was used)."""
     check_jobs(jobs)
     children = Children()
-    with ThreadPoolExecutor(max_workers=jobs) as pool:  # threads that wait on processes
-        futures = {}
-        try:  # queueing included: a stop while runs are queued must not run them all
-            for spec in todo:
-                work = folder.new_work(spec.run_id)
-                futures[pool.submit(execute, spec.to_json(), work, timeout_s, stall_s,
-                                    children)] = (spec, work)
-            pending = set(futures)
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for f in done:
-                    spec, work = futures[f]
-                    bar.update(folder.finish(spec, work, f.result()))
-        except BaseException:  # Ctrl-C, SIGTERM, a full disk: the runs going stop now
-            for f in futures:
-                f.cancel()
-            children.kill_all()
-            raise
+    # started here, in the thread that waits for the whole batch: it dies with this thread
+    server = _fork_server(folder) if fork_server and todo else None
+    try:
+        with ThreadPoolExecutor(max_workers=jobs) as pool:  # threads that wait on processes
+            futures = {}
+            try:  # queueing included: a stop while runs are queued must not run them all
+                for spec in todo:
+                    work = folder.new_work(spec.run_id)
+                    futures[pool.submit(execute, spec.to_json(), work, timeout_s, stall_s,
+                                        children, server)] = (spec, work)
+                pending = set(futures)
+                while pending:
+                    done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                    for f in done:
+                        spec, work = futures[f]
+                        bar.update(folder.finish(spec, work, f.result()))
+            except BaseException:  # Ctrl-C, SIGTERM, a full disk: the runs going stop now
+                for f in futures:
+                    f.cancel()
+                children.kill_all()
+                raise
+    finally:
+        if server is not None:
+            server.close()
+    return server.startup_s if server is not None else None
+
+
+def _fork_server(folder: Folder) -> ForkServer | None:
+    """The batch's fork server (Linux), or None: its runs then start as processes of their
+    own, as before (and as on Dask)."""
+    if not sys.platform.startswith("linux"):
+        return None
+    try:
+        return ForkServer(env=_one_thread_env(), stderr_path=folder.work / "forkserver.txt")
+    except ForkServerError as exc:
+        log.warning("%s; each run starts a Python process of its own instead", exc)
+        return None
 
 
 def _run_on_dask(todo, folder: Folder, address: str, bounds, bar,

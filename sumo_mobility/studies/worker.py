@@ -1,6 +1,9 @@
 """One batch run in a process of its own:
 ``python -m sumo_mobility.studies.worker SPEC OUT [SPAWNED_AT [BATCH_PID]]``.
 
+A local batch forks it from its fork server (:mod:`sumo_mobility.studies.forkserver`),
+which calls :func:`main` in the child; a Dask task starts it as that command.
+
 libsumo runs one simulation per process and can take the whole process down with it, so
 the batch runner starts this for every run and reads what it leaves in OUT:
 ``result.json`` (written last: its presence means the run is complete) with the run's
@@ -76,13 +79,13 @@ def run_spec(spec: dict, out: Path, spawned_at: float) -> dict:
     if rs.error:
         raise RuntimeError(rs.error)
     s = rs.scenario()
-    before_run = time.time()
     r = simulation.run(s, out, force=True)  # the batch owns this folder and its files
     st = r.stats.as_dict()
     return {"run_id": rs.run_id, "status": "ok", "pid": os.getpid(),
             "started_at": spawned_at, "finished_at": time.time(),
-            # imports and reading the scenario, then SUMO loading the network and demand
-            "startup_s": before_run - spawned_at + st.get("start_s", 0.0),
+            # from the run's dispatch to its first simulationStep: the process (or its
+            # fork), imports, the scenario, the Session, SUMO loading network and demand
+            "startup_s": r.stats.first_step_at - spawned_at,
             "stats": st}
 
 
