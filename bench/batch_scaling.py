@@ -1,18 +1,38 @@
-"""Batch scaling: the same 8 runs on 1 and on 2 processes, in one invocation.
+"""Batch start-up and scaling: a sweep of short runs on 1 and on 2 processes.
 
-Run: python bench/batch_scaling.py [--end-s 900] [--repeats 1]
+Run: python bench/batch_scaling.py [--runs 200] [--end-s 200] [--repeats 5]
+                                   [--spawn-runs 10] [--scenario scenarios/paper_track.toml]
 
-Each run is the urban corridor (scenarios/urban_corridor.toml) for --end-s simulated
-seconds with its own seed, in a process of its own, as `sumo-mobility batch` runs it.
-The 1-process and 2-process batches alternate (--repeats times each); the fastest of
-each counts.  Also printed: each run's start-up cost in its worker process (Python
-imports and reading the scenario, then SUMO loading the network and demand).
+The sweep is --runs runs of the paper track (scenarios/paper_track.toml, --end-s simulated
+seconds, seeds 1..N), each run in a process of its own as ``sumo-mobility batch`` runs it:
+forked from the batch's fork server.  Each repeat is a batch in a fresh Python process
+(``--child``), and the repeats are interleaved: 1 process, 2 processes, then the spawn path
+(``fork_server=False``: a fresh Python process per run, as before the fork server and as on
+Dask) with --spawn-runs runs on 1 process, in an order that rotates from repeat to repeat.
+
+Printed per configuration: the median over the repeats (and the [min-max] spread) of
+
+- each batch's median start-up per run: from the run's dispatch (the batch handing it to a
+  process) to its first ``simulationStep``, the run's process (or fork), its imports, the
+  scenario, the Session and SUMO loading network and demand included;
+- runs per second: runs / the batch's wall time (the fork server's own start-up, once per
+  batch, included);
+- the fork server's start-up (its imports, once per batch);
+- the machine's 1-minute load average before and after each batch.
+
+``TARGET startup_per_run`` is the larger of the 1- and 2-process medians; ``TARGET
+speedup_2_processes`` is the median over the repeats of (runs/s on 2) / (runs/s on 1), the
+two batches of one repeat being neighbours in time.  A target missed within the spread is
+reported as missed.
 """
 
 from __future__ import annotations
 
 import argparse
-import shutil
+import json
+import os
+import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -21,55 +41,117 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-TARGET = 1.7
-RUNS = 8
+STARTUP_TARGET = 0.15  # s per run
+SPEEDUP_TARGET = 1.8
 
 
-def make_sweep(d: Path, end_s: float) -> Path:
-    base = (HERE.parent / "scenarios" / "urban_corridor.toml").as_posix()
-    seeds = ", ".join(str(i) for i in range(1, RUNS + 1))
+def make_sweep(d: Path, scenario: Path, runs: int, end_s: float) -> Path:
+    seeds = ", ".join(str(i) for i in range(1, runs + 1))
     p = d / "scaling.toml"
-    p.write_text(f'name = "scaling"\nbase = "{base}"\n[set]\n"sumo.end_s" = {end_s}\n'
-                 f'[grid]\n"sumo.seed" = [{seeds}]\n')
+    p.write_text(f'name = "scaling"\nbase = "{scenario.as_posix()}"\n[set]\n'
+                 f'"sumo.end_s" = {end_s}\n[grid]\n"sumo.seed" = [{seeds}]\n')
     return p
 
 
-def measure(sweep: Path, jobs: int) -> dict:
+def child(args) -> int:
+    """One batch, in this fresh process: prints its figures as one JSON line."""
     from sumo_mobility.studies import batch
-    out = Path(tempfile.mkdtemp(prefix=f"scaling{jobs}_"))
-    t0 = time.perf_counter()
-    r = batch.run_batch(sweep, out, jobs=jobs)
-    wall = time.perf_counter() - t0
-    if not r.complete:
-        raise RuntimeError(f"runs failed:\n{r.manifest[['run_id', 'status', 'error']]}")
-    m = r.manifest
-    shutil.rmtree(out)
-    return {"wall_s": wall, "startup_s": m["startup_s"].tolist(),
-            "run_s": m["duration_s"].tolist()}
+    with tempfile.TemporaryDirectory(prefix="scaling_") as tmp:
+        sweep = make_sweep(Path(tmp), Path(args.scenario).resolve(), args.runs, args.end_s)
+        load0 = os.getloadavg()[0]
+        t0 = time.perf_counter()
+        r = batch.run_batch(sweep, Path(tmp) / "out", jobs=args.jobs,
+                            fork_server=args.mode == "fork")
+        wall = time.perf_counter() - t0
+        load1 = os.getloadavg()[0]
+        if not r.complete:
+            print(r.manifest[["run_id", "status", "error"]].to_string(), file=sys.stderr)
+            return 1
+        m = r.manifest
+        print(json.dumps({"wall_s": wall, "runs": len(m),
+                          "startup_s": m["startup_s"].tolist(),
+                          "run_s": m["duration_s"].tolist(),
+                          "server_s": r.fork_server_s, "load": [load0, load1]}))
+    return 0
+
+
+def one(mode: str, jobs: int, runs: int, args) -> dict:
+    cmd = [sys.executable, __file__, "--child", mode, "--jobs", str(jobs), "--runs", str(runs),
+           "--end-s", str(args.end_s), "--scenario", args.scenario]
+    p = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ,
+                       "PYTHONPATH": str(HERE.parent)})
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{p.stderr[-3000:]}")
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+def spread(xs) -> str:
+    return f"[{min(xs):.3f}-{max(xs):.3f}]"
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--end-s", type=float, default=900.0)
-    ap.add_argument("--repeats", type=int, default=1)
+    ap.add_argument("--runs", type=int, default=200)
+    ap.add_argument("--end-s", type=float, default=200.0)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--spawn-runs", type=int, default=10,
+                    help="runs of the spawn path's batch, for the figure before (0: none)")
+    ap.add_argument("--scenario", default=str(HERE.parent / "scenarios" / "paper_track.toml"))
+    ap.add_argument("--child", choices=["fork", "spawn"])
+    ap.add_argument("--jobs", type=int, default=1)
     args = ap.parse_args(argv)
-    with tempfile.TemporaryDirectory() as tmp:
-        sweep = make_sweep(Path(tmp), args.end_s)
-        res = {1: [], 2: []}
-        for _ in range(args.repeats):
-            for jobs in (1, 2):
-                res[jobs].append(measure(sweep, jobs))
-    best = {j: min(v, key=lambda x: x["wall_s"]) for j, v in res.items()}
-    for j in (1, 2):
-        b = best[j]
-        print(f"{RUNS} runs on {j} process(es): {b['wall_s']:.1f} s wall; per run "
-              f"{sum(b['run_s']) / RUNS:.2f} s, of which start-up "
-              f"{sum(b['startup_s']) / RUNS:.2f} s (min {min(b['startup_s']):.2f}, "
-              f"max {max(b['startup_s']):.2f})")
-    speedup = best[1]["wall_s"] / best[2]["wall_s"]
-    print(f"TARGET batch_speedup_2_processes: measured {speedup:.2f}, target >= {TARGET}, "
-          f"{'met' if speedup >= TARGET else 'missed'}")
+    if args.child:
+        args.mode = args.child
+        return child(args)
+
+    configs = [("fork", 1, args.runs), ("fork", 2, args.runs)]
+    if args.spawn_runs:
+        configs.append(("spawn", 1, args.spawn_runs))
+    res: dict = {c: [] for c in configs}
+    t_all = time.perf_counter()
+    for rep in range(args.repeats):
+        k = rep % len(configs)
+        for c in configs[k:] + configs[:k]:  # the order rotates from repeat to repeat
+            res[c].append(one(*c, args))
+    print(f"{Path(args.scenario).name}, {args.end_s:g} s simulated per run; {os.cpu_count()} "
+          f"cores; {args.repeats} interleaved fresh-process repeats of each batch; "
+          f"medians [min-max] over the repeats; {time.perf_counter() - t_all:.0f} s in all")
+    med_startup, rps = {}, {}
+    for c in configs:
+        mode, jobs, runs = c
+        rs = res[c]
+        st = [statistics.median(r["startup_s"]) for r in rs]
+        rate = [r["runs"] / r["wall_s"] for r in rs]
+        loads = [x for r in rs for x in r["load"]]
+        med_startup[c], rps[c] = statistics.median(st), rate
+        srv = [r["server_s"] for r in rs if r["server_s"] is not None]
+        what = "fork server" if mode == "fork" else "spawn (a fresh Python per run)"
+        print(f"{runs:4d} runs on {jobs} process(es), {what}:")
+        print(f"      start-up per run {statistics.median(st):.3f} s {spread(st)} "
+              f"(within a batch: p10-p90 of all runs "
+              f"{_pct([x for r in rs for x in r['startup_s']])})")
+        print(f"      {statistics.median(rate):.2f} runs/s {spread(rate)}; run in its process "
+              f"{statistics.median([statistics.median(r['run_s']) for r in rs]):.3f} s; load "
+              f"{spread(loads)}" + (f"; fork server start-up {statistics.median(srv):.2f} s "
+                                    f"{spread(srv)} once per batch" if srv else ""))
+    one_c, two_c = configs[0], configs[1]
+    startup = max(med_startup[one_c], med_startup[two_c])
+    speedups = [b / a for a, b in zip(rps[one_c], rps[two_c])]
+    speedup = statistics.median(speedups)
+    st_all = [statistics.median(r["startup_s"]) for c in (one_c, two_c) for r in res[c]]
+    print(f"speed-up on 2 processes, per repeat: {', '.join(f'{x:.2f}' for x in speedups)}")
+    met_st = max(st_all) <= STARTUP_TARGET if startup <= STARTUP_TARGET else False
+    met_sp = min(speedups) >= SPEEDUP_TARGET if speedup >= SPEEDUP_TARGET else False
+    print(f"TARGET startup_per_run: measured {startup:.3f} s, target {STARTUP_TARGET} s, "
+          f"{'met' if met_st else 'missed'}")
+    print(f"TARGET speedup_2_processes: measured {speedup:.2f}, target {SPEEDUP_TARGET}, "
+          f"{'met' if met_sp else 'missed'}")
     return 0
+
+
+def _pct(xs) -> str:
+    xs = sorted(xs)
+    return f"{xs[len(xs) // 10]:.3f}-{xs[(9 * len(xs)) // 10]:.3f} s"
 
 
 if __name__ == "__main__":

@@ -26,6 +26,7 @@ that ended, ``rc`` as :class:`subprocess.Popen` gives it (``-N``: killed by sign
 from __future__ import annotations
 
 import contextlib
+import gc
 import importlib
 import json
 import os
@@ -84,6 +85,10 @@ def serve(parent: int) -> int:
         from ..scenario import provenance
         provenance.versions()
     loaded = "libsumo" in sys.modules and sys.modules["libsumo"].isLoaded()
+    # what the server holds is never collected, so a child's collections don't scan it (and
+    # don't copy every page of it for writing to its GC headers)
+    gc.collect()
+    gc.freeze()
     wake_r, wake_w = os.pipe()
     for fd in (wake_r, wake_w):
         os.set_blocking(fd, False)
