@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import REPO, skip_or_fail, wait_until, workers_of
+from conftest import REPO, skip_or_fail, wait_until
 
 from sumo_mobility.model import response
 from sumo_mobility.model.presets import get as preset
@@ -24,6 +24,25 @@ from sumo_mobility.studies import batch
 
 SC = REPO / "scenarios"
 BIN = Path(sys.executable).parent
+
+
+def runs_of(out: Path, batch_pid: int | None = None) -> list[int]:
+    """The pids of the batch's run processes working under ``out`` (a run's process, forked
+    or spawned, works in its folder under ``out/.work``) and, given the batch's pid, of its
+    fork server."""
+    found, work = [], str(out / ".work") + os.sep
+    server = f"sumo_mobility.studies.forkserver {batch_pid}"
+    for p in Path("/proc").iterdir():
+        if not p.name.isdigit():
+            continue
+        try:
+            cwd = os.readlink(p / "cwd") + os.sep
+            cmd = (p / "cmdline").read_bytes().replace(b"\0", b" ").decode().strip()
+        except OSError:
+            continue
+        if cwd.startswith(work) or (batch_pid is not None and cmd.endswith(server)):
+            found.append(int(p.name))
+    return found
 
 
 def write_sweep(path: Path, body: str, base: Path = SC / "paper_track.toml") -> Path:
@@ -414,7 +433,7 @@ def test_a_killed_batch_resumes_with_every_run_complete_and_none_run_twice(tmp_p
     p.send_signal(signal.SIGKILL)
     p.wait()
     # the run in progress dies with its batch (PDEATHSIG)
-    wait_until(lambda: not workers_of(out), 120, "the batch's run ending with it")
+    wait_until(lambda: not runs_of(out, p.pid), 120, "the batch's run ending with it")
     done = {d.name: (d / "result.json").read_text() for d in (out / "runs").iterdir()}
     assert 2 <= len(done) < 6
     assert all(json.loads(t)["status"] == "ok" for t in done.values())  # only complete runs

@@ -13,12 +13,31 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import REPO, require_unshare_root, wait_until, workers_of
+from conftest import REPO, require_unshare_root, wait_until
 
 from sumo_mobility import cli
 from sumo_mobility.studies import batch
 
 pytestmark = pytest.mark.faults
+
+
+def runs_of(out: Path, batch_pid: int | None = None) -> list[int]:
+    """The pids of the batch's run processes working under ``out`` (a run's process, forked
+    or spawned, works in its folder under ``out/.work``) and, given the batch's pid, of its
+    fork server."""
+    found, work = [], str(out / ".work") + os.sep
+    server = f"sumo_mobility.studies.forkserver {batch_pid}"
+    for p in Path("/proc").iterdir():
+        if not p.name.isdigit():
+            continue
+        try:
+            cwd = os.readlink(p / "cwd") + os.sep
+            cmd = (p / "cmdline").read_bytes().replace(b"\0", b" ").decode().strip()
+        except OSError:
+            continue
+        if cwd.startswith(work) or (batch_pid is not None and cmd.endswith(server)):
+            found.append(int(p.name))
+    return found
 
 #: what a run produced (timing and provenance columns aside)
 RESULT_COLUMNS = ["run_id", "corridor", "count", "mean_s", "p85_s", "departed", "arrived",
@@ -71,7 +90,7 @@ def test_a_batch_stopped_at_a_phase_resumes_to_the_results_of_one_never_stopped(
     else:
         assert rc == -signal.SIGKILL
     # a killed batch's run dies with it (PDEATHSIG)
-    wait_until(lambda: not workers_of(out), 120, "the batch's runs ending with it")
+    wait_until(lambda: not runs_of(out, proc.pid), 120, "the batch's runs ending with it")
     complete = {p.parent.name for p in out.glob("runs/*/result.json")}
     assert complete_before <= complete and len(complete) < 3
     kept = {rid: (out / "runs" / rid / "result.json").read_text() for rid in complete}
@@ -96,9 +115,9 @@ def test_a_run_that_stops_showing_signs_of_life_is_killed_and_recorded(tmp_path)
     proc = subprocess.Popen([sys.executable, "-m", "sumo_mobility.cli", "batch", str(sw),
                              "--out", str(out), "--jobs", "1", "--no-progress"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    wait_until(lambda: workers_of(out) and any(out.glob(".work/*/heartbeat")), 300, "a run",
+    wait_until(lambda: runs_of(out) and any(out.glob(".work/*/heartbeat")), 300, "a run",
                proc)
-    frozen = workers_of(out)[0]
+    frozen = runs_of(out)[0]
     os.kill(frozen, signal.SIGSTOP)
     rc = proc.wait(timeout=180)
     err = proc.stderr.read()

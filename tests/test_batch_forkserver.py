@@ -1,0 +1,126 @@
+"""The fork server of a local batch: forked runs give the results fresh processes give, a
+run that crashes kills only itself, libsumo is never started in the server, and a server
+that can't start or dies mid-batch leaves the batch to start its runs as processes."""
+
+import os
+import signal
+import textwrap
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from conftest import REPO
+
+from sumo_mobility.studies import batch, forkserver
+
+SC = REPO / "scenarios"
+
+pytestmark = pytest.mark.sumo
+
+
+def _sweep(path: Path, body: str, base: Path = SC / "paper_track.toml") -> Path:
+    path.write_text(f'name = "{path.stem}"\nbase = "{base.as_posix()}"\n' + body)
+    return path
+
+
+def test_the_server_imports_libsumo_without_starting_it_and_ends_with_its_batch():
+    s = forkserver.ForkServer(env=batch._one_thread_env())
+    try:
+        assert s.libsumo_loaded is False
+        assert s.proc.poll() is None and s.alive
+        assert os.getpgid(s.proc.pid) != os.getpgid(0)  # a terminal's Ctrl-C: the batch's
+    finally:
+        s.close()
+    assert s.proc.returncode == 0
+
+
+def test_forked_runs_give_the_results_of_fresh_processes(tmp_path):
+    """The same sweep through the fork server and through a fresh Python per run (the path
+    before it, and Dask's): the same table, the same travel times byte for byte, in both
+    the paper's readings and the physical mode (Rerun recording in the child)."""
+    paper = _sweep(tmp_path / "paper.toml", '[grid]\n"vehicle.preset" = ["paper", "settling47"]'
+                   '\n"iri.override.t01_run" = [2.0, 3.5]\n"sumo.seed" = [1, 2]\n')
+    corridor = _sweep(tmp_path / "corridor.toml", '[set]\n"sumo.end_s" = 240.0\n'
+                      '[grid]\n"sumo.seed" = [1, 2]\n', base=SC / "urban_corridor.toml")
+    for sw in (paper, corridor):
+        forked = batch.run_batch(sw, tmp_path / f"{sw.stem}_fork", jobs=2)
+        fresh = batch.run_batch(sw, tmp_path / f"{sw.stem}_spawn", jobs=2, fork_server=False)
+        assert forked.complete and fresh.complete
+        assert forked.fork_server_s is not None and fresh.fork_server_s is None
+        pd.testing.assert_frame_equal(forked.results, fresh.results)
+        for rid in forked.manifest["run_id"]:
+            for name in ("travel_times.csv", "corridor_summary.csv"):
+                a = forked.out_dir / "runs" / rid / name
+                b = fresh.out_dir / "runs" / rid / name
+                assert a.read_bytes() == b.read_bytes(), (rid, name)
+        assert (forked.manifest["startup_s"] > 0).all()
+
+
+CRASHER = """\
+import os, signal
+if os.environ.get("CRASH_SEED"):
+    from sumo_mobility.simulation import session
+
+    _start = session.Session.start
+
+    def start(self):
+        _start(self)  # libsumo is running: the crash takes a live simulation down
+        if self.s.seed == int(os.environ["CRASH_SEED"]):
+            how = os.environ["CRASH_HOW"]
+            if how == "exit":
+                os._exit(3)
+            os.kill(os.getpid(), getattr(signal, how))
+
+    session.Session.start = start
+"""
+
+
+@pytest.mark.parametrize("fork", [True, False], ids=["fork server", "fresh process"])
+@pytest.mark.parametrize("how, said", [("exit", "process exited with status 3"),
+                                       ("SIGSEGV", "process died of signal SIGSEGV"),
+                                       ("SIGABRT", "process died of signal SIGABRT")])
+def test_a_run_that_crashes_kills_only_its_run(how, said, fork, tmp_path, monkeypatch):
+    (tmp_path / "hook").mkdir()
+    (tmp_path / "hook" / "sitecustomize.py").write_text(textwrap.dedent(CRASHER))
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(
+        [str(tmp_path / "hook"), *filter(None, [os.environ.get("PYTHONPATH")])]))
+    monkeypatch.setenv("CRASH_SEED", "2")
+    monkeypatch.setenv("CRASH_HOW", how)
+    sw = _sweep(tmp_path / "three.toml", '[grid]\n"sumo.seed" = [1, 2, 3]\n')
+    r = batch.run_batch(sw, tmp_path / "out", jobs=2, fork_server=fork)
+    m = r.manifest.set_index("sumo.seed")
+    assert list(m["status"]) == ["ok", "failed", "ok"], m
+    assert m.loc[2, "error"].startswith(said), m.loc[2, "error"]
+    assert set(r.results["sumo.seed"]) == {1, 3}
+    assert not (r.out_dir / ".work").exists()
+
+
+class _DyingServer(forkserver.ForkServer):
+    """A server killed right after it forked its first run."""
+
+    def start(self, argv):
+        run = super().start(argv)
+        os.kill(self.proc.pid, signal.SIGKILL)
+        return run
+
+
+def test_a_server_that_dies_takes_its_runs_and_the_rest_start_as_processes(
+        tmp_path, monkeypatch):
+    monkeypatch.setattr(batch, "ForkServer", _DyingServer)
+    sw = _sweep(tmp_path / "three.toml", '[grid]\n"sumo.seed" = [1, 2, 3]\n')
+    r = batch.run_batch(sw, tmp_path / "out", jobs=1)
+    m = r.manifest.set_index("sumo.seed")
+    assert m.loc[1, "status"] == "failed" and "SIGKILL" in m.loc[1, "error"]
+    assert list(m.loc[[2, 3], "status"]) == ["ok", "ok"]  # started as processes of their own
+
+
+def test_a_server_that_cant_start_leaves_the_batch_to_fresh_processes(tmp_path, monkeypatch,
+                                                                      caplog):
+    def refuse(**_):
+        raise forkserver.ForkServerError("the fork server did not start: no")
+
+    monkeypatch.setattr(batch, "ForkServer", refuse)
+    sw = _sweep(tmp_path / "two.toml", '[grid]\n"sumo.seed" = [1, 2]\n')
+    r = batch.run_batch(sw, tmp_path / "out", jobs=2)
+    assert r.complete and r.fork_server_s is None
+    assert "each run starts a Python process of its own" in caplog.text
