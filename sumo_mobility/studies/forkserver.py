@@ -19,7 +19,8 @@ The protocol, one JSON object per line.  To the server (its stdin):
 ``{"run": id, "argv": [SPEC, OUT, DISPATCHED_AT]}`` forks a run;
 ``{"kill": pid}`` kills one of its runs (only a child not yet reaped: no pid is reused).
 From the server (its stdout): ``{"ready": pid, "threads": n, "libsumo_loaded": false}``
-once; ``{"run": id, "pid": pid}`` for each fork; ``{"exit": pid, "rc": rc}`` for each run
+once; ``{"run": id, "pid": pid}`` for each fork (``pid`` null, with an ``error``, where the
+fork failed); ``{"exit": pid, "rc": rc}`` for each run
 that ended, ``rc`` as :class:`subprocess.Popen` gives it (``-N``: killed by signal N).
 """
 
@@ -128,7 +129,11 @@ def serve(parent: int) -> int:
                     continue
                 sys.stdout.flush()
                 sys.stderr.flush()
-                pid = os.fork()
+                try:
+                    pid = os.fork()
+                except OSError as exc:  # no memory, no pids: this run starts otherwise
+                    _send({"run": req["run"], "pid": None, "error": str(exc)})
+                    continue
                 if pid == 0:
                     _child(req["argv"], me, (wake_r, wake_w, _PROTO))  # never returns
                 live.add(pid)
@@ -284,11 +289,14 @@ class ForkServer:
             rid, self._next = self._next, self._next + 1
             self._waiting[rid] = run
         self._write({"run": rid, "argv": argv})
-        if not run._forked.wait(FORK_TIMEOUT_S) or run.pid is None:
+        if not run._forked.wait(FORK_TIMEOUT_S):
             with self._lock:
                 self._waiting.pop(rid, None)
-            if run.pid is None:
-                raise ForkServerError("the fork server did not fork the run")
+            if run.pid is None:  # a server that doesn't answer is ended, a late fork with it
+                self.proc.kill()
+                raise ForkServerError(f"the fork server did not answer in {FORK_TIMEOUT_S:g} s")
+        if run.pid is None:
+            raise ForkServerError("the fork server could not fork the run")
         return run
 
     def kill(self, pid: int) -> None:
@@ -320,7 +328,8 @@ class ForkServer:
                     run = self._waiting.pop(msg["run"], None)
                     if run is not None:
                         run.pid = msg["pid"]
-                        self._live[run.pid] = run
+                        if run.pid is not None:
+                            self._live[run.pid] = run
                         run._forked.set()
         self._gone()
 
