@@ -18,6 +18,8 @@ Printed per configuration: the median over the repeats (and the [min-max] spread
 - runs per second: runs / the batch's wall time (the fork server's own start-up, once per
   batch, included);
 - the fork server's start-up (its imports, once per batch);
+- the CPU time per run of all the batch's processes (batch, fork server, runs): the work,
+  whatever else the machine does;
 - the machine's 1-minute load average before and after each batch.
 
 ``TARGET startup_per_run`` is the larger of the 1- and 2-process medians; ``TARGET
@@ -59,10 +61,12 @@ def child(args) -> int:
     with tempfile.TemporaryDirectory(prefix="scaling_") as tmp:
         sweep = make_sweep(Path(tmp), Path(args.scenario).resolve(), args.runs, args.end_s)
         load0 = os.getloadavg()[0]
+        cpu0 = _cpu()
         t0 = time.perf_counter()
         r = batch.run_batch(sweep, Path(tmp) / "out", jobs=args.jobs,
                             fork_server=args.mode == "fork")
         wall = time.perf_counter() - t0
+        cpu = _cpu() - cpu0
         load1 = os.getloadavg()[0]
         if not r.complete:
             print(r.manifest[["run_id", "status", "error"]].to_string(), file=sys.stderr)
@@ -71,8 +75,17 @@ def child(args) -> int:
         print(json.dumps({"wall_s": wall, "runs": len(m),
                           "startup_s": m["startup_s"].tolist(),
                           "run_s": m["duration_s"].tolist(),
-                          "server_s": r.fork_server_s, "load": [load0, load1]}))
+                          "server_s": r.fork_server_s, "load": [load0, load1],
+                          "cpu_per_run_s": cpu / len(m)}))
     return 0
+
+
+def _cpu() -> float:
+    """CPU time [s] of this process and of every process it (or they) waited for: the
+    batch, its fork server and the runs."""
+    import resource
+    return sum(r.ru_utime + r.ru_stime for r in (resource.getrusage(resource.RUSAGE_SELF),
+                                                 resource.getrusage(resource.RUSAGE_CHILDREN)))
 
 
 def one(mode: str, jobs: int, runs: int, args) -> dict:
@@ -131,9 +144,12 @@ def main(argv=None) -> int:
               f"(within a batch: p10-p90 of all runs "
               f"{_pct([x for r in rs for x in r['startup_s']])})")
         print(f"      {statistics.median(rate):.2f} runs/s {spread(rate)}; run in its process "
-              f"{statistics.median([statistics.median(r['run_s']) for r in rs]):.3f} s; load "
-              f"{spread(loads)}" + (f"; fork server start-up {statistics.median(srv):.2f} s "
-                                    f"{spread(srv)} once per batch" if srv else ""))
+              f"{statistics.median([statistics.median(r['run_s']) for r in rs]):.3f} s; CPU "
+              f"per run {statistics.median([r['cpu_per_run_s'] for r in rs]):.3f} s (all "
+              f"processes); load {spread(loads)}")
+        if srv:
+            print(f"      fork server start-up {statistics.median(srv):.2f} s {spread(srv)}, "
+                  f"once per batch")
     one_c, two_c = configs[0], configs[1]
     startup = max(med_startup[one_c], med_startup[two_c])
     speedups = [b / a for a, b in zip(rps[one_c], rps[two_c])]
