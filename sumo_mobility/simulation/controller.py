@@ -125,6 +125,7 @@ class Controller:
         self.sent: list[tuple[str, str, float]] = []  # (kind, vehicle, value) this step
         self.ballistic = False
         self.logger = None
+        self._steady: dict = {}  # (model, pedal) → the chain's steady state
         # the per-vehicle calls of every step, bound once
         self._get_speed = sumo_call(lib, "vehicle", "getSpeed")
         self._set_speed = sumo_call(lib, "vehicle", "setSpeed")
@@ -300,7 +301,7 @@ class Controller:
         mode, model, pedal, vmax, vclass = self.vehicle_type(vtype)
         route = V.getRoute(vid)
         try:
-            ridx = np.array([net.index[e] for e in route])
+            ridx = np.fromiter(map(net.index.__getitem__, route), np.int64, len(route))
         except KeyError as exc:
             raise SimulationError(f"vehicle {vid!r}: route edge {exc} not in the network") \
                 from None
@@ -320,7 +321,11 @@ class Controller:
         cols["speed_factor"][i] = V.getSpeedFactor(vid)
         z[i, SPEED] = speed
         if mode == PAPER and speed > 0:  # entering moving, the engine is already loaded
-            z[i, :3] = chain_steady_state(self.models[model], pedal)
+            steady = self._steady.get((model, pedal))
+            if steady is None:
+                steady = self._steady[model, pedal] = chain_steady_state(self.models[model],
+                                                                         pedal)
+            z[i, :3] = steady
         mine = self._corridors_of(vid, route, ri, pos, t_state, vtype,
                                   pedal if mode == PAPER else None, vclass)
         self.route_corridors[vid] = mine
