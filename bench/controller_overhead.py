@@ -27,8 +27,11 @@ give the per-stage profile (perf_counter around each of the controller's stage m
 
 The repeats are interleaved (a, b paper, b physical, c paper, c physical, the order rotating
 from one repeat to the next) so that drifts in the machine's load hit all modes; every figure
-is the median of the repeats, printed with its spread (min–max) and the load average.  A
-target whose median misses it is reported missed, however small the miss.
+is the median of the repeats, printed with its spread (min–max) and the load average.  Across
+processes the figures swing with the machine's load, so a target's measured value is the
+worst of its estimates (the median of the paired ratios, the ratio of the medians, and plain's
+step plus the added time measured inside the run; for the floor, paired and in-run), and a
+target that value misses is reported missed, however small the miss.
 """
 
 from __future__ import annotations
@@ -381,6 +384,7 @@ def report_size(size: int, runs: dict, targets: list) -> None:
         rss = [o["rss"] / o["running"] / 1024 for o in ours]
         rss_added = [(o["rss"] - p["rss"]) / o["running"] / 1024 for o, p in zip(ours, plain)]
         own = [o["own_bytes_per_vehicle"] for o in ours]
+        in_run = [o["step_s"] / o["running"] * 1e6 - o["stages_us"]["sumo_step"] for o in ours]
         print(f"(b) ours, {preset:8s}: {med(b):8.2f} ms/step {spread(b, '{:.2f}')}, running "
               f"{med([r['running'] for r in ours]):.0f}; b/a {med(ratio):.3f} {spread(ratio)}")
         print(f"    added per vehicle-step {med(added):.3f} us {spread(added)}; call floor "
@@ -395,22 +399,19 @@ def report_size(size: int, runs: dict, targets: list) -> None:
             print(f"(c) naive TraCI, {preset:8s}: "
                   f"{med([t['step_s'] * 1e3 for t in traci]):8.2f} ms/step; added per "
                   f"vehicle-step {med(c_added):.2f} us {spread(c_added, '{:.2f}')} (the peer's "
-                  f"figure: {med(c_added) / med(added):.0f}x ours)")
+                  f"figure: {med(c_added) / med(in_run):.0f}x ours in the run)")
         print(f"    memory: peak RSS {med(rss):.1f} KiB per running vehicle {spread(rss, '{:.1f}')}"
               f", {med(rss_added):+.2f} KiB over plain {spread(rss_added, '{:+.2f}')}; the "
               f"controller's own arrays {med(own):.0f} B per vehicle")
         print(f"    per-stage profile [us per vehicle-step] ({preset}):")
         stage = {m: [o["stages_us"].get(m, 0.0) for o in ours] for m in WRAPPED}
-        total = 0.0
         for label, methods in STAGES.items():
             x = [sum(o["stages_us"].get(m, 0.0) for m in methods) for o in ours]
-            total += med(x)
             print(f"      {label:50s} {med(x):7.3f} {spread(x)}")
         other = [o["stages_us"]["step"] - sum(o["stages_us"].get(m, 0.0)
                                               for ms in STAGES.values() for m in ms)
                  for o in ours]
         print(f"      {'rest of Controller.step':50s} {med(other):7.3f} {spread(other)}")
-        in_run = [o["step_s"] / o["running"] * 1e6 - o["stages_us"]["sumo_step"] for o in ours]
         sess = [x - o["stages_us"]["step"] for x, o in zip(in_run, ours)]
         print(f"      {'Session.step around the controller':50s} {med(sess):7.3f} {spread(sess)}")
         print(f"      {'Controller.step':50s} {med(stage['step']):7.3f} {spread(stage['step'])}")
@@ -420,10 +421,19 @@ def report_size(size: int, runs: dict, targets: list) -> None:
               f"{spread(sumo_in)} (plain's {med(sumo_plain):.3f} {spread(sumo_plain)}), ours "
               f"around it {med(in_run):.3f} us per vehicle-step {spread(in_run)}, "
               f"{med([x / f for x, f in zip(in_run, floor)]):.2f}x the floor")
-        targets.append((f"controller_over_plain_{size}_{preset}", med(ratio),
-                        f"<= {TARGET_RATIO[size]}", med(ratio) <= TARGET_RATIO[size]))
-        targets.append((f"added_over_call_floor_{size}_{preset}", med(over_floor),
-                        f"<= {TARGET_FLOOR_X}", med(over_floor) <= TARGET_FLOOR_X))
+        # the cross-process figures swing with the machine's load; a target counts as met
+        # only if every estimate meets it: the median of the paired ratios, the ratio of the
+        # medians, and plain's step plus the added time measured inside the run
+        plain_us = med([p["step_s"] / p["running"] * 1e6 for p in plain])
+        ratios = (med(ratio), med(b) / med(a), (plain_us + med(in_run)) / plain_us)
+        floors = (med(over_floor), med(in_run) / med(floor))
+        print(f"    estimates: b/a {' | '.join(f'{x:.3f}' for x in ratios)} (paired median | "
+              f"medians | plain + in-run added); added/floor "
+              f"{' | '.join(f'{x:.2f}' for x in floors)} (paired | in-run)")
+        targets.append((f"controller_over_plain_{size}_{preset}", max(ratios),
+                        f"<= {TARGET_RATIO[size]}", max(ratios) <= TARGET_RATIO[size]))
+        targets.append((f"added_over_call_floor_{size}_{preset}", max(floors),
+                        f"<= {TARGET_FLOOR_X}", max(floors) <= TARGET_FLOOR_X))
         targets.append((f"controller_arrays_bytes_per_vehicle_{size}_{preset}", med(own),
                         f"< {TARGET_ARRAY_BYTES}", med(own) < TARGET_ARRAY_BYTES))
 
@@ -435,6 +445,7 @@ def main(argv=None) -> int:
     ap.add_argument("--no-traci", action="store_true", help="leave out (c)")
     ap.add_argument("--state-dir", type=Path, help="keep the grids and their warmed-up states "
                     "here, and reuse them when there (the code compared doesn't change them)")
+    ap.add_argument("--raw", type=Path, help="write every child's figures here (JSON)")
     ap.add_argument("--child", nargs="+", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:
@@ -454,6 +465,7 @@ def main(argv=None) -> int:
           f"{os.getloadavg()[0]:.2f}")
     targets: list = []
     loads: list = []
+    raw: dict = {}
     with tempfile.TemporaryDirectory() as tmp:
         for size in args.sizes:
             junctions, vph, flows, *_ = SIZES[size]
@@ -476,8 +488,11 @@ def main(argv=None) -> int:
                     loads.append(r["load"])
                     runs[mode if mode == "plain" else f"{mode}_{preset}"].append(r)
             report_size(size, runs, targets)
+            raw[size] = runs
     print(f"\nload average (1 min) during the runs: median {med(loads):.2f}, max {max(loads):.2f} "
           f"on {os.cpu_count()} cores; bench took {time.monotonic() - t_start:.0f} s")
+    if args.raw is not None:
+        args.raw.write_text(json.dumps(raw, indent=1))
     for name, x, target, ok in targets:
         print(f"TARGET {name}: measured {x:.3f}, target {target}, {'met' if ok else 'missed'}")
     return 0
