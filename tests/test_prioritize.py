@@ -188,8 +188,8 @@ def _brute_force_best(values, costs, budget) -> float:
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_the_choice_with_many_candidates_is_the_brute_force_best(seed):
-    """Over 20 candidates the package is chosen by dynamic programming over rounded costs:
-    it is still the best of all 2**40 subsets, and within the budget."""
+    """The package is the programme's MILP for one year: the best of all 2**40 subsets of
+    40 candidates, within the budget, and with a conflict the best subset that keeps it."""
     rng = np.random.default_rng(seed)
     values, costs = rng.uniform(0, 10, 40), rng.uniform(1, 10, 40)
     budget = 57.3
@@ -197,9 +197,30 @@ def test_the_choice_with_many_candidates_is_the_brute_force_best(seed):
     assert len(got) == len(set(got)) and costs[got].sum() <= budget
     assert values[got].sum() == pytest.approx(_brute_force_best(values, costs, budget),
                                               rel=1e-12)
-    # conflicts among so many are refused, not silently ignored
-    with pytest.raises(ScenarioError, match="up to 20"):
-        pz.choose(values, costs, budget, [(0, 1)])
+    # x0 and x1 conflict: the best either leaves out 0 or leaves out 1
+    pair = sorted(got[:2])
+    keep = [np.delete(np.arange(40), i) for i in pair]
+    best = max(_brute_force_best(values[k], costs[k], budget) for k in keep)
+    got = pz.choose(values, costs, budget, [tuple(pair)])
+    assert not set(pair) <= set(got) and costs[got].sum() <= budget
+    assert values[got].sum() == pytest.approx(best, rel=1e-12)
+
+
+def test_works_that_fit_the_budget_exactly_are_all_funded():
+    """The old dynamic programme rounded each cost up to 1/10,000 of the budget: three
+    works of 100,000 under 300,000 weighed 10,002 units and one was dropped."""
+    got = pz.choose([5.0, 5.0, 5.0] + [0.1] * 21, [100_000.0] * 3 + [1.0] * 21, 300_000.0)
+    assert got[:3] == [0, 1, 2]
+
+
+def test_the_package_maximises_net_present_value_not_benefits():
+    """With budget to spare, a treatment whose benefits are less than its cost adds a
+    negative NPV and is left out, whatever min_bcr says."""
+    ev = pd.DataFrame({"present_value": [300.0, 42.0], "bcr": [3.0, 0.42],
+                       "cost": [100.0, 100.0]})
+    values = pz.package_values(ev, min_bcr=0.0)
+    assert values.tolist() == [200.0, -58.0]
+    assert pz.choose(values, ev["cost"], 1e9) == [0]
 
 
 # -- bad files ---------------------------------------------------------------------------------
@@ -307,10 +328,11 @@ def test_our_outputs_replace_those_a_sumocfg_names(key, tmp_path):
 
 
 def test_min_bcr_keeps_poor_treatments_out_of_the_package():
-    ev = pd.DataFrame({"present_value": [300.0, 90.0, 50.0], "bcr": [3.0, 0.9, 1.0],
+    """min_bcr above 1 leaves out treatments that would add NPV: 1.5 drops the one at 1.2."""
+    ev = pd.DataFrame({"present_value": [300.0, 120.0, 100.0], "bcr": [3.0, 1.2, 2.0],
                        "cost": [100.0, 100.0, 50.0]})
     assert pz.choose(pz.package_values(ev), ev["cost"], 250.0) == [0, 1, 2]
-    assert pz.choose(pz.package_values(ev, 1.0), ev["cost"], 250.0) == [0, 2]
+    assert pz.choose(pz.package_values(ev, 1.5), ev["cost"], 250.0) == [0, 2]
 
 
 @pytest.mark.sumo

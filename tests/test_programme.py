@@ -467,3 +467,37 @@ def test_bad_section_values_name_the_field():
 def test_poor_band_is_fhwas_170_in_per_mi():
     assert pg.POOR_ABOVE_M_PER_KM == pytest.approx(2.68, abs=0.005)
     assert pg.GOOD_BELOW_M_PER_KM == pytest.approx(1.50, abs=0.005)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_select_works_is_the_one_year_programme(seed):
+    """prioritize's package (select_works) and the programme's solve agree on programmes of
+    one year with one works per section, conflicts included."""
+    rng = np.random.default_rng(100 + seed)
+    n = int(rng.integers(5, 12))
+    sections = [Section(f"S{i}", float(rng.uniform(300, 2000)), 7.0, 2,
+                        float(rng.uniform(2.0, 5.0)), 0.05) for i in range(n)]
+    tr = Treatment("overlay", 22.0, 1.2, 12.0)
+    strategies = {s.section_id: [Strategy(s.section_id, ((0, tr),))] for s in sections}
+    coef = {s.section_id: (s.area_m2 * float(rng.uniform(0.5, 8.0)), 0.0) for s in sections}
+    budget = float(sum(s.cost_of(tr) for s in sections) * rng.uniform(0.2, 0.7))
+    pairs = list(itertools.combinations(range(n), 2))
+    conflicts = [pairs[i] for i in rng.choice(len(pairs), size=3, replace=False)]
+    p = Programme(sections, (tr,), 1, 0.06, budget_by_yr={0: budget}, strategies=strategies,
+                  road_user_cost=_ruc(coef),
+                  conflicts=[(f"S{a}", f"S{b}") for a, b in conflicts])
+    r = solve(p, min_bcr=1.0)
+    want = [i for i, s in enumerate(r.sections) if not s.strategy.is_do_nothing]
+    apps = pg.appraise_all(p)
+    npv = np.array([a.npv[1] if a.bcr[1] >= 1.0 else 0.0 for a in apps])
+    cost = np.array([a.pv_capital[1] for a in apps])
+    got = pg.select_works(npv, cost, budget, conflicts)
+    assert got == want
+    assert cost[got].sum() <= budget
+
+
+def test_select_works_rejects_mismatched_input():
+    with pytest.raises(pg.ProgrammeError, match="same length"):
+        pg.select_works([1.0, 2.0], [1.0], 10.0)
+    with pytest.raises(pg.ProgrammeError, match="budget"):
+        pg.select_works([1.0], [1.0], -1.0)

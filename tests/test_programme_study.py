@@ -183,3 +183,90 @@ def test_the_shipped_study_reads():
     assert len(st.sections) == 6 and st.period_yr == 10 and st.seeds == (1, 2, 3, 4)
     assert st.rate_per_yr == ps.FLEXIBLE_RATE_PER_YR
     assert {t.name for t in st.catalogue} == {"preventive", "overlay", "rebuild"}
+
+
+OWN_SECTIONS = """
+sections = [
+  { name = "block 1", edges = ["E1", "W1"], windows = { overlay = [2, 3] } },
+  { name = "block 4", edges = ["E4", "W4"], strategies = ["preventive@0", "overlay@1",
+                                                          "preventive@0 + overlay@3"] },
+]
+"""
+
+
+def _own(text=STUDY, extra=OWN_SECTIONS):
+    text = text.replace(f'sections_from = "{SCEN / "prioritize_urban_corridor.toml"}"\n', "")
+    return text.replace("max_works = 1", f"max_works = 2\n{extra}")
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ("service_life_yr = 4\n", "service_life_yr = 4\nwindow = [6, 8]\n",
+     ["treatments[0] 'preventive'.window", "[6, 8]", "never opens", "0..3"]),
+    ('windows = { overlay = [2, 3] }', 'windows = { overlay = [5, 9] }',
+     ["sections[0] 'block 1'.windows.overlay", "[5, 9]", "never opens"]),
+    ('windows = { overlay = [2, 3] }', 'windows = { resurface = [1, 2] }',
+     ["'block 1'.windows.resurface", "no treatment 'resurface'"]),
+    ('"preventive@0", "overlay@1",', '', ["'block 4'"]),  # still valid: a control case
+    ('strategies = ["preventive@0", "overlay@1",\n', 'strategies = [\n',
+     ["'block 4'"]),
+    ('"preventive@0 + overlay@3"]', '"overlay@0 + preventive@2"]',
+     ["'block 4'", "preventive", "year 2", "rougher"]),
+    ('"preventive@0 + overlay@3"]', '"resurface@1"]',
+     ["'block 4'.strategies[2]", "'resurface@1'", "treatment@year"]),
+    ('"preventive@0 + overlay@3"]', '"overlay@9"]', ["'block 4'.strategies[2]", "year 9"]),
+    ("budget_per_yr = 30000.0", "budget_per_yr = 1.0\nmax_poor_share = 0.0",
+     ["max_poor_share", "year 0"]),
+    ("[set.sumo]", "[routine_cost]\niri_m_per_km = [3.0, 1.0]\nper_lane_km_yr = [10.0, 20.0]"
+     "\n\n[set.sumo]", ["routine_cost.iri_m_per_km", "[3.0, 1.0]", "rise"]),
+])
+def test_bad_windows_strategies_and_targets_fail_before_any_run(tmp_path, capsys, old, new,
+                                                                words):
+    text = _own()
+    assert old in text
+    study = _write(tmp_path, text.replace(old, new, 1))
+    if words == ["'block 4'"]:  # the control: these read
+        ps.load(study)
+        return
+    code = cli.main(["programme", str(study), "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1, err
+    assert str(study) in err
+    for w in words:
+        assert w in err, (w, err)
+    assert not (tmp_path / "out").exists()  # refused before any run
+
+
+def test_a_section_with_no_strategies_is_refused(tmp_path):
+    text = _own().replace('strategies = ["preventive@0", "overlay@1",\n'
+                          '                                                          '
+                          '"preventive@0 + overlay@3"]', 'strategies = []')
+    with pytest.raises(ps.ProgrammeStudyError, match=r"'block 4'.strategies.*no strategies"):
+        ps.load(_write(tmp_path, text))
+
+
+def test_windows_and_given_strategies_shape_the_alternatives(tmp_path):
+    st = ps.load(_write(tmp_path, _own()))
+    apps = {a.section.section_id: a for a in
+            __import__("sumo_mobility.maintenance.programme", fromlist=["x"]).appraise_all(
+                ps.programme_of(st, None))}
+    years = {t.name: set() for t in st.catalogue}
+    for s in apps["block 1"].strategies:
+        for y, t in s.works:
+            years[t.name].add(y)
+    assert years["overlay"] and years["overlay"] <= {2, 3}   # the section's own window
+    assert years["preventive"] == {0, 1, 2, 3}                # no window: any year
+    names = [s.name for s in apps["block 4"].strategies]
+    assert names == ["do-nothing", "preventive@0", "overlay@1", "preventive@0 + overlay@3"]
+
+
+def test_routine_cost_by_iri_is_linear_between_points_and_flat_beyond(tmp_path):
+    extra = OWN_SECTIONS + "[routine_cost]\niri_m_per_km = [2.0, 4.0]\n" \
+                           "per_lane_km_yr = [100.0, 300.0]\n"
+    st = ps.load(_write(tmp_path, _own(extra=extra)))
+    f = ps.routine_cost(st)
+    assert [f(1.0), f(2.0), f(3.0), f(4.0), f(9.0)] == [100.0, 100.0, 200.0, 300.0, 300.0]
+    from sumo_mobility.maintenance import programme as pg
+    a = pg.appraise_all(ps.programme_of(st, None))[0]
+    lane_km = a.section.lane_km
+    assert a.routine[0] == pytest.approx([f(v) * lane_km for v in a.iri[0]])
+    assert st.options()["routine_cost_by_iri"] == [[2.0, 4.0], [100.0, 300.0]]

@@ -188,10 +188,10 @@ BEFORE = {
                   "traffic_growth_per_yr", "carry_over", "budget_per_yr", "budgets",
                   "max_poor_share", "min_bcr", "max_works", "check_years", "periods_per_year",
                   "routine_cost_per_lane_km_yr", "deterioration", "money", "treatments",
-                  "sections", "sections_from", "conflicts"},
+                  "sections", "sections_from", "conflicts", "routine_cost"},
     "programme treatments": {"name", "unit_cost_per_m2", "iri_after_m_per_km",
-                             "service_life_yr"},
-    "sections": {"name", "edges", "width_m"},
+                             "service_life_yr", "window"},
+    "sections": {"name", "edges", "width_m", "windows", "strategies"},
     "programme money": {"currency", "value_of_time_scale", "fuel_price_per_l"},
 }
 

@@ -941,6 +941,51 @@ def solve(programme: Programme, min_bcr: float = 1.0,
     return _result(programme, model, res, solve_time, min_bcr)
 
 
+def select_works(npv, cost, budget: float, conflicts=(),
+                 time_limit_s: float = DEFAULT_TIME_LIMIT_S) -> list[int]:
+    """The one-year programme: which candidate works to fund from one ``budget``.
+
+    It is :func:`solve`'s MILP with one year and one works per candidate: "exactly one of
+    (do nothing, the works)" is a single binary x[i], so the programme reduces to
+
+        max Σ npv[i]·x[i]   s.t.  Σ cost[i]·x[i] ≤ budget,  x[a] + x[b] ≤ 1 per conflict
+
+    solved by HiGHS to a proven optimum (no rounding of costs, any number of candidates).
+    Candidates whose ``npv`` is not positive are never funded; the caller leaves out those
+    below its BCR rule by giving them NPV 0.  Returns the funded indices, sorted.
+    """
+    npv, cost = np.asarray(npv, float), np.asarray(cost, float)
+    if npv.shape != cost.shape or npv.ndim != 1:
+        raise ProgrammeError(f"select_works: npv and cost must be lists of the same length, "
+                             f"got {npv.shape} and {cost.shape}")
+    _number("select_works", "budget", budget, low=0)
+    cand = [i for i in range(npv.size) if npv[i] > 0 and cost[i] <= budget]
+    if not cand:
+        return []
+    pos = {i: j for j, i in enumerate(cand)}
+    scale = max(float(np.max(npv[cand])), 1.0)
+    rows = [cost[cand] / max(budget, 1.0)]  # scaled to order 1, as build_model's budget rows
+    hi = [budget / max(budget, 1.0)]
+    for a, b in {tuple(sorted(p)) for p in conflicts}:
+        if a in pos and b in pos:
+            row = np.zeros(len(cand))
+            row[[pos[a], pos[b]]] = 1.0
+            rows.append(row)
+            hi.append(1.0)
+    res = milp(-npv[cand] / scale, integrality=np.ones(len(cand)),
+               bounds=Bounds(0.0, 1.0),
+               constraints=LinearConstraint(np.array(rows), -np.inf, np.array(hi)),
+               options=_options(time_limit_s, 0.0))
+    if res.x is None:
+        raise ProgrammeError(f"HiGHS found no selection ({_status(res)}; {res.message})")
+    picked = sorted(cand[j] for j in np.flatnonzero(res.x > 0.5))
+    # HiGHS's feasibility tolerance is relative; the budget itself is never exceeded
+    if cost[picked].sum() > budget * (1 + 1e-9) + 1e-6:
+        raise ProgrammeError(f"HiGHS's selection costs {cost[picked].sum():.2f}, over the "
+                             f"budget {budget:.2f} (a bug)")
+    return picked
+
+
 def _chosen(model: Model, x: np.ndarray) -> list[int]:
     picks = [-1] * len(model.appraisals)
     for j, (s, k) in enumerate(model.columns):
@@ -1028,4 +1073,4 @@ __all__ = ["GOOD_BELOW_M_PER_KM", "POOR_ABOVE_M_PER_KM", "PLACEHOLDER_RUC_PER_VE
            "PLACEHOLDER_RUC_PER_VEH_KM_PER_IRI", "Appraisal", "Model", "Programme",
            "ProgrammeError", "ProgrammeResult", "Section", "SectionResult", "Strategy",
            "Treatment", "appraise", "appraise_all", "build_model", "enumerate_strategies",
-           "iri_path", "placeholder_road_user_cost", "solve"]
+           "iri_path", "placeholder_road_user_cost", "select_works", "solve"]

@@ -256,6 +256,13 @@ class Curves:
             out[q] = y[rows, i] * (1.0 - w) + y[rows, i + 1] * w
         return out, (x < lv[0]) | (x > lv[-1])
 
+    def subset(self, edge_ids) -> "Curves":
+        """The curves of these edges only (a section's): costing a section then touches its
+        own rows, not the network's."""
+        mask = self.keys["edge_id"].isin([str(e) for e in edge_ids]).to_numpy()
+        return Curves(self.levels_m_per_km, self.keys[mask].reset_index(drop=True),
+                      {q: v[mask] for q, v in self.values.items()}, self.edges)
+
     def summary(self, unit: UnitCosts) -> pd.DataFrame:
         """The network at each uniform level: per class the totals of the quantities and
         the cost (what the curves say at their own points)."""
@@ -343,18 +350,25 @@ def cost_state(curves: Curves, state, unit: UnitCosts, what: str = "state") -> S
     return StateCost(rows, float(rows["cost"].sum()), edges)
 
 
+def _names(edges) -> list:
+    return [str(e) for e in ([edges] if isinstance(edges, str) else edges)]
+
+
+def _uniform_cost(curves: Curves, x: float, unit: UnitCosts) -> float:
+    rows, _ = curves.at(np.full(len(curves.keys), x))
+    return float(cost_rows(rows, unit)["cost"].sum())
+
+
 def section_cost(curves: Curves, edges, iri_m_per_km: float, unit: UnitCosts) -> float:
     """The road-user cost of a section (its ``edges``) with all of them at one IRI, per
     simulated period, from the curves: what the section adds to a network state's cost
     (the curves assume an edge's cost depends on its own IRI only)."""
     x = check_iri(iri_m_per_km, "iri_m_per_km")
-    names = [str(e) for e in ([edges] if isinstance(edges, str) else edges)]
+    names = _names(edges)
     unknown = sorted(set(names) - set(curves.edges))
     if unknown:
         raise RoadUserCostError(f"section edges not in the network: {unknown[:10]}")
-    mask = curves.keys["edge_id"].isin(names).to_numpy()
-    rows, _ = curves.at(np.full(len(curves.keys), x))
-    return float(cost_rows(rows[mask], unit)["cost"].sum())
+    return _uniform_cost(curves.subset(names), x, unit)
 
 
 def programme_cost(curves: Curves, unit: UnitCosts, section_edges: dict,
@@ -368,18 +382,21 @@ def programme_cost(curves: Curves, unit: UnitCosts, section_edges: dict,
             and periods_per_year > 0):
         raise RoadUserCostError(f"periods_per_year must be a finite number > 0, got "
                                 f"{periods_per_year!r}")
+    known = set(curves.edges)
     for sid, edges in section_edges.items():  # unknown edges fail here, not mid-solve
-        names = [str(e) for e in ([edges] if isinstance(edges, str) else edges)]
-        unknown = sorted(set(names) - set(curves.edges))
+        unknown = sorted(set(_names(edges)) - known)
         if unknown:
             raise RoadUserCostError(f"section_edges[{sid!r}]: edges not in the network: "
                                     f"{unknown[:10]}")
+    # each section's rows cut out once: a programme costs thousands of (section, IRI)
+    own = {sid: curves.subset(_names(edges)) for sid, edges in section_edges.items()}
 
     def road_user_cost(section, year: int, iri_m_per_km: float) -> float:
         sid = getattr(section, "section_id", section)
-        if sid not in section_edges:
+        if sid not in own:
             raise RoadUserCostError(f"section {sid!r} has no edges in section_edges")
-        return periods_per_year * section_cost(curves, section_edges[sid], iri_m_per_km, unit)
+        x = check_iri(iri_m_per_km, "iri_m_per_km")
+        return periods_per_year * _uniform_cost(own[sid], x, unit)
 
     return road_user_cost
 

@@ -479,8 +479,9 @@ PRIORITIZE = FileKind("prioritize", "Prioritisation study file", "Which candidat
               "m/km", default=1.0, low=0.0)),
     _f("budget", "number", "the money there is to spend", _CUR, required=True, low=0.0,
        low_open=True),
-    _f("min_bcr", "number", "a treatment below this benefit-cost ratio is never funded",
-       default=0.0),
+    _f("min_bcr", "number", "a treatment below this benefit-cost ratio is never funded (the "
+       "package maximises net present value, so at 1 it funds nothing that loses money)",
+       default=1.0, low=0.0),
     _f("only_significant", "boolean", "fund only treatments whose benefit's 95 % interval "
        "across seeds lies above zero", default=True),
     _f("treatments", "tables", "The candidates: the edges of `edges`, `corridor` (a corridor "
@@ -537,8 +538,14 @@ PROGRAMME = FileKind("programme", "Programme study file", "A multi-year works pr
        of=Field("*", "integer", checked=False)),
     _f("periods_per_year", "number", "how many simulated periods a year has", default=500.0,
        low=0.0, low_open=True),
-    _f("routine_cost_per_lane_km_yr", "number", "routine maintenance", f"{_CUR}/(lane km yr)",
-       default=0.0, low=0.0),
+    _f("routine_cost_per_lane_km_yr", "number", "routine maintenance, the same at any IRI",
+       f"{_CUR}/(lane km yr)", default=0.0, low=0.0),
+    _table("routine_cost", "Routine maintenance that rises with roughness, instead of "
+           "`routine_cost_per_lane_km_yr`: linear between the points, flat beyond them.",
+           _f("iri_m_per_km", "array", "the IRI of each point (rising)", "m/km",
+              required=True, of=Field("*", "number", low=0.0, checked=False)),
+           _f("per_lane_km_yr", "array", "the routine cost at each point", f"{_CUR}/(lane km "
+              "yr)", required=True, of=Field("*", "number", low=0.0, checked=False))),
     _table("deterioration", "How IRI grows: IRI0 * exp(rate_per_yr * t).",
            _f("rate_per_yr", "number", "the progression rate", "1/yr",
               default=0.0294, default_text="0.0294 (LTPP flexible-pavement fit)", low=0.0),
@@ -558,7 +565,10 @@ PROGRAMME = FileKind("programme", "Programme study file", "A multi-year works pr
                _f("iri_after_m_per_km", "number", "the IRI after it", "m/km", required=True,
                   low=0.0, low_open=True),
                _f("service_life_yr", "number", "its life", "yr", required=True, low=0.0,
-                  low_open=True))),
+                  low_open=True),
+               _f("window", "array", "the years it may go in, `[first, last]` inclusive, on "
+                  "every section", "yr", default_text="any year",
+                  of=Field("*", "integer", checked=False)))),
     _f("sections", "tables", "The sections, each a group of edges (an edge in one section "
        "at most); or `sections_from`", default_text="from `sections_from`", label="name",
        fields=(_f("name", "string", "the section's name (distinct)", required=True,
@@ -566,7 +576,15 @@ PROGRAMME = FileKind("programme", "Programme study file", "A multi-year works pr
                _f("edges", "array", "its edges (at least one)", required=True,
                   of=Field("*", "string", checked=False)),
                _f("width_m", "number", "the carriageway's width", "m",
-                  default_text="lanes × 3.5", low=0.0, low_open=True))),
+                  default_text="lanes × 3.5", low=0.0, low_open=True),
+               _f("windows", "map", "this section's own windows, `treatment = [first, "
+                  "last]`, over the treatment's `window`", "yr", default={},
+                  of=Field("*", "array", of=Field("*", "integer"), checked=False),
+                  key_meaning="treatment name"),
+               _f("strategies", "array", "this section's strategies, written as the reports "
+                  "write them: `\"overlay@2\"`, `\"preventive@0 + overlay@6\"`; do-nothing "
+                  "is always one", default_text="every sequence of up to `max_works` works "
+                  "from the catalogue", of=Field("*", "string", checked=False)))),
     _f("sections_from", "string", "a prioritisation study file: a section per distinct set of "
        "edges among its treatments", _PATH, default_text="none"),
     _f("conflicts", "array", "pairs of section names that exclude each other's works",

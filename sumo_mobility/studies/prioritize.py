@@ -32,6 +32,7 @@ import numpy as np
 import pandas as pd
 
 from .. import network
+from ..maintenance import programme as pg
 from ..scenario import scenario_file as scn
 from ..scenario import schema
 from ..scenario import sweep as swp
@@ -110,7 +111,7 @@ class Study:
     budget: float  #: the money to spend, in the study's currency
     treatments: tuple  #: the candidate treatments (``Treatment``)
     timeout_s: float | None = None  #: a run's time limit [s] (None: none)
-    min_bcr: float = 0.0  #: a treatment below this benefit-cost ratio is never funded [-]
+    min_bcr: float = 1.0  #: a treatment below this benefit-cost ratio is never funded [-]
     #: fund only treatments whose benefit's 95 % interval across seeds lies above zero
     only_significant: bool = True
 
@@ -288,7 +289,7 @@ def load(path, set_values=(), seeds=None) -> Study:
                 "days); 0 makes every benefit, present value and BCR 0"),
         money=money, fuel=fuel, budget=budget, treatments=tuple(ts),
         timeout_s=batch.get("timeout_s"),
-        min_bcr=_number(raw.get("min_bcr", 0.0), src, "min_bcr"),
+        min_bcr=_number(raw.get("min_bcr", 1.0), src, "min_bcr", low=0),
         only_significant=_flag(raw.get("only_significant", True), src, "only_significant"))
 
 
@@ -441,6 +442,7 @@ def evaluate(metrics: pd.DataFrame, study: Study, items: dict) -> pd.DataFrame:
         row["benefit_per_year"] = row["benefit"] * per_year
         pv = study.money.annuity(life) * per_year
         row["present_value"] = row["benefit"] * pv
+        row["npv"] = row["present_value"] - cost
         row["bcr"] = row["present_value"] / cost
         row["bcr_ci_low"] = row["benefit_ci_low"] * pv / cost
         row["bcr_ci_high"] = row["benefit_ci_high"] * pv / cost
@@ -464,15 +466,17 @@ def significant(ev: pd.DataFrame) -> pd.Series:
     return ev["benefit_ci_low"].fillna(-np.inf) > 0
 
 
-def package_values(ev: pd.DataFrame, min_bcr: float = 0.0,
+def package_values(ev: pd.DataFrame, min_bcr: float = 1.0,
                    only_significant: bool = False) -> np.ndarray:
-    """What each treatment adds to a package: its present value, or nothing below
-    ``min_bcr`` or, with ``only_significant``, when its benefit can't be told from zero
-    across the seeds.  The package maximises the sum within the budget."""
+    """What each treatment adds to a package: its net present value (present value of the
+    benefits less the cost), or nothing below ``min_bcr`` or, with ``only_significant``,
+    when its benefit can't be told from zero across the seeds.  The package maximises the
+    sum within the budget, so with spare budget it still funds nothing that loses money."""
     keep = ev["bcr"] >= min_bcr
     if only_significant:
         keep &= significant(ev)
-    return ev["present_value"].where(keep, 0.0).to_numpy(float)
+    npv = ev["present_value"] - ev["cost"]
+    return npv.where(keep, 0.0).to_numpy(float)
 
 
 def rank(ev: pd.DataFrame) -> pd.DataFrame:
@@ -484,45 +488,15 @@ def rank(ev: pd.DataFrame) -> pd.DataFrame:
 
 
 def choose(values, costs, budget: float, conflicts=()) -> list[int]:
-    """The indices that maximise the total value with the total cost within ``budget``
-    (0/1 knapsack, exact: every subset for up to 20 candidates, else dynamic programming
-    over costs rounded up to 1/10,000 of the budget, which never exceeds it).  Candidates
-    with no positive value are never chosen; ``conflicts`` are pairs that exclude each other
-    (treatments sharing an edge)."""
-    values, costs = np.asarray(values, float), np.asarray(costs, float)
-    cand = [i for i in range(len(values)) if values[i] > 0 and costs[i] <= budget]
-    bad = {frozenset(p) for p in conflicts}
-    if len(cand) <= 20:
-        best, best_v = [], 0.0
-        for k in range(1, len(cand) + 1):
-            for combo in itertools.combinations(cand, k):
-                if costs[list(combo)].sum() > budget + 1e-9:
-                    continue
-                if any(frozenset(p) in bad for p in itertools.combinations(combo, 2)):
-                    continue
-                v = values[list(combo)].sum()
-                if v > best_v + 1e-12:
-                    best, best_v = list(combo), v
-        return sorted(best)
-    if bad:
-        raise ScenarioError(f"{len(cand)} candidates with overlapping edges: the exact search "
-                         "handles up to 20; make the overlapping treatments one")
-    unit = budget / 10_000
-    w = [int(math.ceil(costs[i] / unit - 1e-9)) for i in cand]
-    cap = 10_000
-    table = np.zeros(cap + 1)
-    keep = np.zeros((len(cand), cap + 1), bool)
-    for j, i in enumerate(cand):
-        shifted = np.full(cap + 1, -np.inf)
-        shifted[w[j]:] = table[:cap + 1 - w[j]] + values[i]
-        keep[j] = shifted > table
-        table = np.maximum(table, shifted)
-    c, chosen = int(np.argmax(table)), []
-    for j in range(len(cand) - 1, -1, -1):
-        if keep[j, c]:
-            chosen.append(cand[j])
-            c -= w[j]
-    return sorted(chosen)
+    """The indices that maximise the total value with the total cost within ``budget``:
+    the one-year case of the works programme, chosen exactly by the programme's MILP
+    (:func:`sumo_mobility.maintenance.programme.select_works`) for any number of
+    candidates.  Candidates with no positive value are never chosen; ``conflicts`` are
+    pairs that exclude each other (treatments sharing an edge)."""
+    try:
+        return pg.select_works(values, costs, budget, conflicts)
+    except pg.ProgrammeError as exc:
+        raise ScenarioError(f"the package: {exc}") from None
 
 
 def conflicts(study: Study) -> list[tuple[int, int]]:

@@ -19,7 +19,7 @@ if TYPE_CHECKING:  # the study's result type only: the study imports this module
 
 COLUMNS = ["rank", "treatment", "chosen", "significant", "cost", "vehicle_hours_saved_per_year",
            "vehicle_hours_saved_ci_low", "vehicle_hours_saved_ci_high", "fuel_l_saved",
-           "benefit_per_year", "present_value", "bcr", "bcr_ci_low", "bcr_ci_high", "seeds"]
+           "benefit_per_year", "present_value", "npv", "bcr", "bcr_ci_low", "bcr_ci_high", "seeds"]
 
 
 def write(r, m1: pd.DataFrame, m2: pd.DataFrame) -> dict:
@@ -46,8 +46,8 @@ def summary_json(r: StudyResult) -> dict:
     pk = r.package.iloc[0].to_dict() if len(r.package) else {}
     return {"study": r.study.name, "budget": r.study.budget, "currency": r.study.money.currency,
             "chosen": r.chosen, "package": {k: pk.get(k) for k in (
-                "cost", "benefit", "benefit_per_year", "present_value", "bcr",
-                "vehicle_hours_saved_per_year")},
+                "cost", "benefit", "benefit_per_year", "present_value", "npv", "bcr",
+                "vehicle_hours_saved_per_year")}, "min_bcr": r.study.min_bcr,
             "sum_of_singles": r.sum_of_singles if r.chosen else {},
             "failed_runs": r.failed_runs, "versions": provenance.versions()}
 

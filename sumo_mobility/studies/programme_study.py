@@ -29,6 +29,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from ..errors import SumoMobilityError
@@ -96,6 +97,11 @@ class ProgrammeStudy:
     unit: ruc.UnitCosts
     iri_today: dict                 # every edge of the network: IRI [m/km]
     conflicts: tuple = ()
+    windows: dict = dataclasses.field(default_factory=dict)     # pg.Programme.windows
+    strategies: dict = dataclasses.field(default_factory=dict)  # section id → (Strategy, ...)
+    #: routine cost against IRI, ((IRI [m/km], ...), (cost [currency/(lane km yr)], ...)),
+    #: or () for the flat ``routine_cost_per_lane_km_yr``
+    routine_by_iri: tuple = ()
 
     def options(self) -> dict:
         return {"base": str(self.base), "set": dict(self.base_set), "seeds": list(self.seeds),
@@ -108,6 +114,10 @@ class ProgrammeStudy:
                 "max_works": self.max_works, "check_years": list(self.check_years),
                 "periods_per_year": self.periods_per_year,
                 "routine_cost_per_lane_km_yr": self.routine_cost_per_lane_km_yr,
+                "routine_cost_by_iri": [list(v) for v in self.routine_by_iri],
+                "windows": {(k if isinstance(k, str) else "/".join(k)): list(v)
+                            for k, v in self.windows.items()},
+                "strategies": {k: [x.name for x in v] for k, v in self.strategies.items()},
                 "rate_per_yr": self.rate_per_yr, "rate_source": self.rate_source,
                 "currency": self.unit.currency,
                 "catalogue": [dataclasses.asdict(t) for t in self.catalogue]}
@@ -146,7 +156,7 @@ def _treatments(raw, src) -> tuple:
     out = []
     for i, t in enumerate(items):
         where = f"treatments[{i}] {t.get('name', '')!r}"  # known keys (the schema checked)
-        missing = sorted(TREATMENT_KEYS - set(t))
+        missing = sorted(TREATMENT_KEYS - {"window"} - set(t))
         if missing:
             raise _err(src, where, f"needs {missing}")
         cost = _num(t["unit_cost_per_m2"], src, f"{where}.unit_cost_per_m2", low=0,
@@ -238,6 +248,132 @@ def _sections(specs, src, edges: pd.DataFrame, iri: pd.Series, rate: float) -> t
     return tuple(out)
 
 
+def _window(v, src, where, n: int) -> tuple:
+    if not (isinstance(v, list) and len(v) == 2 and all(
+            isinstance(y, int) and not isinstance(y, bool) for y in v)) or v[0] > v[1]:
+        raise _err(src, where, f"must be [first_year, last_year] with first <= last, got "
+                               f"{v!r}")
+    if v[1] < 0 or v[0] > n - 1:
+        raise _err(src, where, f"{v!r} never opens inside the analysis period, years "
+                               f"0..{n - 1} (period_yr = {n}); widen it or drop it")
+    return int(v[0]), int(v[1])
+
+
+def _windows(raw, src, n: int) -> dict:
+    """pg.Programme.windows: treatment → window from ``treatments[].window``, and
+    (section, treatment) → window from ``sections[].windows``."""
+    out = {}
+    for i, t in enumerate(raw.get("treatments") or []):
+        if "window" in t:
+            out[str(t["name"])] = _window(t["window"], src, f"treatments[{i}] "
+                                          f"{t['name']!r}.window", n)
+    names = {str(t["name"]) for t in raw.get("treatments") or []}
+    for i, sec in enumerate(raw.get("sections") or []):
+        for name, v in (sec.get("windows") or {}).items():
+            where = f"sections[{i}] {sec['name']!r}.windows.{name}"
+            if name not in names:
+                raise _err(src, where, f"no treatment {name!r} in the catalogue "
+                                       f"{sorted(names)}")
+            out[(str(sec["name"]), name)] = _window(v, src, where, n)
+    return out
+
+
+def _strategy(text, sid: str, catalogue: dict, src, where, n: int) -> pg.Strategy:
+    """"overlay@2 + rebuild@7" (as Strategy.name writes it) → a Strategy."""
+    if not isinstance(text, str) or not text.strip():
+        raise _err(src, where, f"a strategy is a string such as \"overlay@2\" or "
+                               f"\"preventive@0 + overlay@6\", got {text!r}")
+    if text.strip() == "do-nothing":
+        return pg.Strategy(sid)
+    works = []
+    for part in text.split("+"):
+        name, at, year = part.strip().rpartition("@")
+        if not at or name not in catalogue or not year.strip().isdigit():
+            raise _err(src, where, f"{part.strip()!r} in {text!r} is not treatment@year "
+                                   f"with a treatment of {sorted(catalogue)} and a year "
+                                   f"0..{n - 1}")
+        if int(year) > n - 1:
+            raise _err(src, where, f"{part.strip()!r}: year {int(year)} is outside the "
+                                   f"analysis period, years 0..{n - 1}")
+        works.append((int(year), catalogue[name]))
+    try:
+        return pg.Strategy(sid, tuple(works))
+    except pg.ProgrammeError as exc:
+        raise _err(src, where, f"{text!r}: {exc}") from None
+
+
+def _strategies(raw, src, catalogue: tuple, n: int) -> dict:
+    by_name = {t.name: t for t in catalogue}
+    out = {}
+    for i, sec in enumerate(raw.get("sections") or []):
+        if "strategies" not in sec:
+            continue
+        where = f"sections[{i}] {sec['name']!r}.strategies"
+        given = sec["strategies"]
+        if not isinstance(given, list) or not given:
+            raise _err(src, where, f"a section with no strategies: got {given!r}; give at "
+                                   f"least one (e.g. [\"overlay@2\"]) or leave the key out to "
+                                   f"enumerate them from the catalogue")
+        out[str(sec["name"])] = tuple(_strategy(t, str(sec["name"]), by_name, src,
+                                                f"{where}[{k}]", n)
+                                      for k, t in enumerate(given))
+    return out
+
+
+def _routine_by_iri(raw, src) -> tuple:
+    r = raw.get("routine_cost")
+    if r is None:
+        return ()
+    if "routine_cost_per_lane_km_yr" in raw:
+        raise _err(src, "routine_cost", "give [routine_cost] or routine_cost_per_lane_km_yr, "
+                                        "not both")
+    iri = [_num(v, src, f"routine_cost.iri_m_per_km[{k}]", low=0)
+           for k, v in enumerate(r["iri_m_per_km"])]
+    cost = [_num(v, src, f"routine_cost.per_lane_km_yr[{k}]", low=0)
+            for k, v in enumerate(r["per_lane_km_yr"])]
+    if len(iri) != len(cost) or not iri:
+        raise _err(src, "routine_cost", f"iri_m_per_km ({len(iri)} values) and "
+                                        f"per_lane_km_yr ({len(cost)}) must have the same, "
+                                        f"non-zero length")
+    if any(b <= a for a, b in zip(iri, iri[1:])):
+        raise _err(src, "routine_cost.iri_m_per_km", f"must rise strictly, got {iri!r}")
+    return tuple(iri), tuple(cost)
+
+
+def routine_cost(st: ProgrammeStudy):
+    """The programme's routine cost [currency/(lane km yr)]: flat, or linear in IRI between
+    the study's points and flat beyond them."""
+    if not st.routine_by_iri:
+        return st.routine_cost_per_lane_km_yr
+    xs, ys = (np.asarray(v, float) for v in st.routine_by_iri)
+    return lambda iri: float(np.interp(iri, xs, ys))
+
+
+def _check_programme(st: ProgrammeStudy) -> None:
+    """Build the programme with a zero road-user cost and solve it without the BCR rule:
+    windows, given strategies and targets are checked before any run.  A target no
+    programme can meet even then fails here, naming the year."""
+    p = programme_of(st, None)
+    for x in st.sections:
+        sid = x.section.section_id
+        try:
+            if sid in st.strategies:
+                for strat in st.strategies[sid]:
+                    pg.iri_path(x.section, strat, st.period_yr)
+            else:
+                pg.enumerate_strategies(x.section, p.catalogue, p.period_yr,
+                                        p.windows_for(sid), p.max_works)
+        except pg.ProgrammeError as exc:
+            raise _err(st.source, f"section {sid!r}", str(exc)) from None
+    if st.max_poor_share is not None:
+        try:
+            pg.solve(p, min_bcr=0.0)
+        except pg.ProgrammeError as exc:
+            raise _err(st.source, "max_poor_share", f"{exc} (max_poor_share = "
+                                                    f"{st.max_poor_share!r}; raise the "
+                                                    f"budgets or relax the target)") from None
+
+
 def _budgets(raw, src, n: int) -> dict:
     every = raw.get("budget_per_yr")
     out = {} if every is None else {
@@ -317,9 +453,10 @@ def load(path, set_values=()) -> ProgrammeStudy:
         if len(p) != 2 or not set(p) <= names:
             raise _err(src, "conflicts", f"{list(p)!r} must be two section names of "
                                          f"{sorted(names)}")
-    return ProgrammeStudy(
+    catalogue = _treatments(raw, src)
+    st = ProgrammeStudy(
         str(raw.get("name", src.stem)), src, base, base_set, seeds, levels, sections,
-        _treatments(raw, src), n,
+        catalogue, n,
         _num(raw.get("discount_rate", 0.06), src, "discount_rate", low=-0.5, strict=True,
              high=0.5),
         _num(raw.get("traffic_growth_per_yr", 0.0), src, "traffic_growth_per_yr", low=-0.5,
@@ -332,34 +469,45 @@ def load(path, set_values=()) -> ProgrammeStudy:
         _num(raw.get("routine_cost_per_lane_km_yr", 0.0), src, "routine_cost_per_lane_km_yr",
              low=0),
         rate, rate_source, _unit(raw, src), {str(k): float(v) for k, v in iri.items()},
-        conflicts)
+        conflicts, _windows(raw, src, n), _strategies(raw, src, catalogue, n),
+        _routine_by_iri(raw, src))
+    _check_programme(st)
+    return st
 
 
 # -- the programme -----------------------------------------------------------------------
 
-def programme_of(st: ProgrammeStudy, curves: ruc.Curves, unit: ruc.UnitCosts | None = None,
-                 discount_rate: float | None = None, cost_factor: float = 1.0) -> pg.Programme:
-    """The solver's programme; the sensitivity passes other money values here."""
+def programme_of(st: ProgrammeStudy, curves: ruc.Curves | None,
+                 unit: ruc.UnitCosts | None = None, discount_rate: float | None = None,
+                 cost_factor: float = 1.0, memo: dict | None = None) -> pg.Programme:
+    """The solver's programme; the sensitivity passes other money values here.  Without
+    ``curves`` the road-user cost is zero (the checks before any run).  ``memo`` shares the
+    road-user costs between programmes of the same curves and unit costs."""
     unit = unit or st.unit
     catalogue = tuple(dataclasses.replace(t, unit_cost_per_m2=t.unit_cost_per_m2 * cost_factor)
                       for t in st.catalogue)
     edges = {x.section.section_id: list(x.edges) for x in st.sections}
+    road_user = _memo(ruc.programme_cost(curves, unit, edges, st.periods_per_year),
+                      {} if memo is None else memo) if curves is not None else _no_cost
     return pg.Programme(
         tuple(x.section for x in st.sections), catalogue, st.period_yr,
         st.discount_rate if discount_rate is None else discount_rate,
         budget_by_yr=st.budget_by_yr, carry_over=st.carry_over,
         traffic_growth_per_yr=st.traffic_growth_per_yr,
-        routine_cost_per_lane_km_yr=st.routine_cost_per_lane_km_yr,
+        routine_cost_per_lane_km_yr=routine_cost(st),
         max_poor_share=st.max_poor_share, conflicts=st.conflicts,
-        road_user_cost=_memo(ruc.programme_cost(curves, unit, edges, st.periods_per_year)),
-        max_works=st.max_works)
+        road_user_cost=road_user, max_works=st.max_works, windows=st.windows,
+        strategies=st.strategies or None)
 
 
-def _memo(road_user_cost):
-    """``road_user_cost`` remembered by (section, IRI): the curves' cost doesn't depend on
-    the year (the programme applies traffic growth), and strategies share most IRI values,
-    so the appraisal would otherwise cost the same state thousands of times."""
-    seen = {}
+def _no_cost(section, year: int, iri_m_per_km: float) -> float:
+    return 0.0
+
+
+def _memo(road_user_cost, seen: dict):
+    """``road_user_cost`` remembered by (section, IRI) in ``seen``: the curves' cost doesn't
+    depend on the year (the programme applies traffic growth), and strategies share most
+    IRI values, so the appraisal would otherwise cost the same state thousands of times."""
 
     def cached(section, year: int, iri_m_per_km: float) -> float:
         key = (section.section_id, float(iri_m_per_km))
@@ -392,13 +540,22 @@ def state_in_year(st: ProgrammeStudy, result: pg.ProgrammeResult, year: int) -> 
 def fixed_npv(programme: pg.Programme, chosen: dict) -> float:
     """The NPV of given strategies ({section: Strategy}) under ``programme``'s money, the
     treatments matched by name (so a cost change reaches them)."""
+    return sum(float(a.npv[-1]) for a in _fixed(programme, chosen))
+
+
+def fixed_bcrs(programme: pg.Programme, chosen: dict) -> dict:
+    """The BCR of each given strategy with works under ``programme``'s money."""
+    return {a.section.section_id: float(a.bcr[-1]) for a in _fixed(programme, chosen)
+            if len(a.strategies) > 1}
+
+
+def _fixed(programme: pg.Programme, chosen: dict) -> list:
     by_name = {t.name: t for t in programme.catalogue}
-    total = 0.0
+    out = []
     for s in programme.sections:
         works = tuple((y, by_name[t.name]) for y, t in chosen[s.section_id].works)
-        a = pg.appraise(programme, s, [pg.Strategy(s.section_id, works)])
-        total += float(a.npv[-1])
-    return total
+        out.append(pg.appraise(programme, s, [pg.Strategy(s.section_id, works)]))
+    return out
 
 
 def within_budgets(programme: pg.Programme, chosen: dict) -> bool:
@@ -418,19 +575,26 @@ def within_budgets(programme: pg.Programme, chosen: dict) -> bool:
     return True
 
 
-def sensitivity(st: ProgrammeStudy, curves: ruc.Curves,
-                base: pg.ProgrammeResult) -> pd.DataFrame:
+def sensitivity(st: ProgrammeStudy, curves: ruc.Curves, base: pg.ProgrammeResult,
+                memo: dict | None = None) -> pd.DataFrame:
     """Value of time, discount rate and works costs ±20 %, re-solved from the same curves
-    (no new runs): the chosen programme's NPV, whether it still fits the budgets, the
-    optimum's NPV and which sections' strategies change."""
+    (no new runs): the chosen programme's NPV, whether it still fits the budgets and keeps
+    BCR >= min_bcr, the optimum's NPV and which sections' strategies change.
+
+    The optimum is solved under the same rules as the base (budgets, targets, min_bcr), so
+    it is at least the chosen programme's NPV wherever the chosen programme still keeps
+    them; where it doesn't, ``chosen_within_budgets`` or ``chosen_meets_min_bcr`` says so.
+    """
     chosen = base.strategy_by_section
+    # road-user costs don't change with the discount rate or the works costs
+    shared = {} if memo is None else memo
     rows = []
     for param in ("value_of_time", "discount_rate", "works_costs"):
         for sign in (-1, 1):
             f = 1.0 + sign * SENSITIVITY_STEP
-            kw = {"value_of_time": {"unit": scale_vot(st.unit, f)},
-                  "discount_rate": {"discount_rate": st.discount_rate * f},
-                  "works_costs": {"cost_factor": f}}[param]
+            kw = {"value_of_time": {"unit": scale_vot(st.unit, f), "memo": {}},
+                  "discount_rate": {"discount_rate": st.discount_rate * f, "memo": shared},
+                  "works_costs": {"cost_factor": f, "memo": shared}}[param]
             p = programme_of(st, curves, **kw)
             try:
                 new = pg.solve(p, min_bcr=st.min_bcr)
@@ -439,10 +603,12 @@ def sensitivity(st: ProgrammeStudy, curves: ruc.Curves,
                 opt = new.npv
             except pg.ProgrammeError as exc:
                 changed, opt = {"(no feasible programme)": str(exc)}, math.nan
+            bcrs = fixed_bcrs(p, chosen)
             rows.append({"parameter": param, "change_percent": 100 * sign * SENSITIVITY_STEP,
                          "npv_chosen_programme": fixed_npv(p, chosen),
-                         "chosen_within_budgets": within_budgets(p, chosen), "npv_optimal": opt,
-                         "optimum_changes": bool(changed),
+                         "chosen_within_budgets": within_budgets(p, chosen),
+                         "chosen_meets_min_bcr": all(b >= st.min_bcr for b in bcrs.values()),
+                         "npv_optimal": opt, "optimum_changes": bool(changed),
                          "new_strategies": "; ".join(f"{k}: {v}" for k, v in changed.items())})
     return pd.DataFrame(rows)
 
@@ -476,7 +642,8 @@ def run(path, out=None, set_values=(), jobs=None) -> StudyRun:
     out = Path(out) if out is not None else Path("out") / st.name
     lv, curves = cr.run_levels(st.base, out / "levels", st.levels, st.seeds, st.base_set,
                                jobs=jobs)
-    result = solve(st, programme_of(st, curves))
+    memo = {}  # road-user cost by (section, IRI), shared with the sensitivity
+    result = solve(st, programme_of(st, curves, memo=memo))
     states = {"today": dict(st.iri_today),
               **{f"year{y}": state_in_year(st, result, y) for y in st.check_years}}
     sv, tables = cr.run_states(st.base, out / "states", states, st.seeds, st.base_set,
@@ -484,7 +651,7 @@ def run(path, out=None, set_values=(), jobs=None) -> StudyRun:
     full = cr.full_states(st.base, states)
     checks = cr.check(curves, tables, full, st.unit)
     changes = cr.changes_table(checks, "today")
-    sens = sensitivity(st, curves, result)
+    sens = sensitivity(st, curves, result, memo)
     runs = {"levels_ran": lv.ran, "levels_resumed": lv.skipped, "states_ran": sv.ran,
             "states_resumed": sv.skipped}
     from . import programme_report
