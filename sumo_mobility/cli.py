@@ -121,7 +121,8 @@ def _cmd_programme(args) -> int:
     from .scenario.scenario_file import parse_set
     from .studies import programme_study as ps
 
-    r = ps.run(args.study, args.out, set_values=parse_set(args.set), jobs=args.jobs)
+    r = ps.run(args.study, args.out, set_values=parse_set(args.set), jobs=args.jobs,
+               progress=not args.no_progress)
     res, cur = r.result, r.study.unit.currency
     print(f"{r.study.name}: {len(r.study.sections)} sections, {r.study.period_yr} years, "
           f"{res.status}")
@@ -345,7 +346,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", "-j", type=_at_least_one,
                    help="SUMO processes at a time, >= 1 (default: the cores)")
     p.add_argument("--no-progress", action="store_true",
-                   help="no progress output (the runs print none)")
+                   help="no progress bars for the level and check runs")
     p.set_defaults(func=_cmd_programme)
 
     iri = sub.add_parser("iri", help="IRI on networks: show, apply, from-points")

@@ -68,7 +68,8 @@ def done(tmp_path_factory):
 @pytest.mark.sumo
 def test_outputs_exist_and_agree(done):
     _, out = done
-    for f in ("programme.csv", "budget.csv", "condition.csv", "sections.csv", "check.csv",
+    for f in ("programme.csv", "budget.csv", "condition.csv", "sections.csv",
+              "alternatives.csv", "check.csv",
               "sensitivity.csv", "summary.json", "iri.png", "tornado.png", "sections.geojson",
               "report.md"):
         assert (out / f).is_file() and (out / f).stat().st_size > 0, f
@@ -103,7 +104,22 @@ def test_outputs_exist_and_agree(done):
     cost = {float(r["change_percent"]): float(r["npv_chosen_programme"]) for r in sens
             if r["parameter"] == "works_costs"}
     assert cost[20.0] < summary["npv"] < cost[-20.0]
+    # the optimum keeps the same rules: it is at least the chosen programme where that still
+    # keeps them
+    for r in sens:
+        if r["chosen_within_budgets"] == "True" and r["chosen_meets_min_bcr"] == "True":
+            assert float(r["npv_optimal"]) >= float(r["npv_chosen_programme"]) - 1e-6, r
     assert "NPV" in (out / "report.md").read_text()
+    # one seed: no bootstrap interval, and the sections say so
+    secs = _rows(out / "sections.csv")
+    assert {r["section_id"] for r in secs} == {s["section"] for s in summary["sections"]}
+    tested = [r for r in secs if r["strategy_tested"] != "do-nothing"]
+    assert tested and all(r["note"] == "one seed: no interval" for r in tested)
+    alts = _rows(out / "alternatives.csv")
+    assert sum(r["strategy"] == "do-nothing" for r in alts) == len(secs)
+    chosen = {(r["section_id"], r["strategy"]) for r in alts if r["chosen"] == "True"}
+    assert chosen == {(r["section_id"], r["strategy"]) for r in secs}
+    assert any(r["ibcr"] for r in alts)
 
 
 @pytest.mark.sumo

@@ -120,11 +120,13 @@ def _check_folder(folder: Path, base: Path) -> bool:
     return any(d.is_dir() and any(d.iterdir()) for d in (folder / "runs", folder / "failed"))
 
 
-def _run(raw: dict, folder: Path, base: Path, jobs, scheduler) -> batch.BatchResult:
+def _run(raw: dict, folder: Path, base: Path, jobs, scheduler,
+         progress: bool = False) -> batch.BatchResult:
     resume = _check_folder(folder, base)
     folder.mkdir(parents=True, exist_ok=True)
     sw = swp.from_dict(raw, folder / "sweep.toml")
-    res = batch.run_batch(sw, folder, jobs=jobs, scheduler=scheduler, resume=resume)
+    res = batch.run_batch(sw, folder, jobs=jobs, scheduler=scheduler, resume=resume,
+                          progress=progress)
     if not res.complete:
         bad = res.manifest[res.manifest["status"] != "ok"]
         first = bad.iloc[0]
@@ -144,18 +146,21 @@ def _table(folder: Path, run_id: str) -> pd.DataFrame:
 # -- the level runs and the curves ----------------------------------------------------------
 
 def run_levels(base, out, levels=DEFAULT_LEVELS, seeds=(1, 2), set_values=(), jobs=None,
-               scheduler=None) -> tuple[batch.BatchResult, Curves]:
+               scheduler=None, progress: bool = False) -> tuple[batch.BatchResult, Curves]:
     """Every edge at each IRI level × seeds into ``out``; the curves from their seed means."""
     base = Path(base).resolve()
     levels, seeds = check_levels(levels), _check_seeds(seeds)
     _check_base(base, set_values)
     raw = {"name": "ruc_levels", "base": str(base), "set": dict(set_values),
            "grid": {LEVEL_KEY: list(levels), SEED_KEY: list(seeds)}}
-    res = _run(raw, Path(out), base, jobs, scheduler)
-    man = res.manifest
-    tables = [(row[LEVEL_KEY], row[SEED_KEY], _table(res.out_dir, row["run_id"]))
-              for _, row in man.iterrows()]
-    return res, build_curves(seed_means(tables), tuple(network_iri(base).index))
+    res = _run(raw, Path(out), base, jobs, scheduler, progress)
+    return res, build_curves(seed_means(level_tables(res)), tuple(network_iri(base).index))
+
+
+def level_tables(res: batch.BatchResult) -> list:
+    """[(level, seed, energy table)] of a level batch's runs (what the curves average)."""
+    return [(row[LEVEL_KEY], row[SEED_KEY], _table(res.out_dir, row["run_id"]))
+            for _, row in res.manifest.iterrows()]
 
 
 def _check_seeds(seeds) -> tuple:
@@ -182,7 +187,7 @@ def full_states(base, states: dict) -> dict:
 
 
 def run_states(base, out, states: dict, seeds=(1, 2), set_values=(), jobs=None,
-               scheduler=None) -> tuple[batch.BatchResult, dict]:
+               scheduler=None, progress: bool = False) -> tuple[batch.BatchResult, dict]:
     """Each state simulated directly (``iri.override`` on every edge) × seeds; returns the
     batch and {state: [(seed, energy table), ...]}."""
     base = Path(base).resolve()
@@ -198,7 +203,7 @@ def run_states(base, out, states: dict, seeds=(1, 2), set_values=(), jobs=None,
            "grid": {SEED_KEY: list(seeds)},
            "variants": [{"name": n, "set": {OVERRIDE_KEY: st}} for n, st in full.items()
                         if alias[n] == n]}
-    res = _run(raw, Path(out), base, jobs, scheduler)
+    res = _run(raw, Path(out), base, jobs, scheduler, progress)
     tables = {n: [] for n in full if alias[n] == n}
     for _, row in res.manifest.iterrows():
         tables[row["variant"]].append((row[SEED_KEY], _table(res.out_dir, row["run_id"])))

@@ -6,7 +6,9 @@ killed while reporting leaves the previous report, never half a new one.  The fi
 programme.csv   year, section, treatment, cost, IRI before (predicted that year) and after
 budget.csv      per year: budget, available (with carry-over), spent, carried, use
 condition.csv   good/fair/poor lane-km shares per year, with and without (FHWA bands)
-sections.csv    per section: strategy, PV cost and benefit, NPV, BCR, NPV/cost, EIRR
+sections.csv    per section: strategy, PV cost and benefit, NPV, BCR, NPV/cost, EIRR, and
+                the benefit's interval from a bootstrap over the seeds
+alternatives.csv every strategy of every section, with its incremental BCR
 check.csv       simulated vs predicted road-user cost per checked state, and the changes
 sensitivity.csv value of time, discount rate, works costs ±20 %, re-solved without runs
 summary.json    NPV, BCR, EIRR, status, the gap, versions, options
@@ -28,6 +30,7 @@ import pandas as pd
 from .. import network
 from ..maintenance import programme as pg
 from ..scenario import provenance
+from . import benefit_bootstrap as bb
 from . import cost_runs as cr
 
 if TYPE_CHECKING:  # the study's result type only: the study imports this module to write
@@ -75,6 +78,32 @@ def programme_table(r: StudyRun) -> pd.DataFrame:
             base, t0 = tr.iri_after_m_per_km, y
     cols = ["year", "section", "treatment", "cost", "iri_before_m_per_km", "iri_after_m_per_km"]
     return pd.DataFrame(rows, columns=cols).sort_values(["year", "section"], kind="stable")
+
+
+def sections_table(r: StudyRun) -> pd.DataFrame:
+    """The solver's section table with the bootstrap's benefit interval of each section's
+    tested strategy (the chosen one, or the best alternative of a section left alone)."""
+    cols = ["section_id", "strategy_tested", "pv_benefit_low", "pv_benefit_high", "npv_low",
+            "npv_high", "benefit_distinguishable", "note"]
+    b = r.benefits.reindex(columns=cols)
+    return r.result.table().merge(b, on="section_id", how="left")
+
+
+def alternatives_table(r: StudyRun) -> pd.DataFrame:
+    """Every strategy of every section with the incremental BCR against its defender."""
+    frames = [r.result.alternatives(s.section_id).assign(section_id=s.section_id)
+              for s in r.result.sections]
+    df = pd.concat(frames, ignore_index=True)
+    return df[["section_id", *[c for c in df.columns if c != "section_id"]]]
+
+
+def not_distinguishable(r: StudyRun) -> list:
+    """Sections with works whose benefit's interval reaches zero."""
+    b = r.benefits
+    if "benefit_distinguishable" not in b:
+        return []
+    m = b["chosen"] & b["pv_benefit_low"].notna() & ~b["benefit_distinguishable"].astype(bool)
+    return list(b.loc[m & (b["strategy_tested"] != "do-nothing"), "section_id"])
 
 
 def budget_table(r: StudyRun) -> pd.DataFrame:
@@ -212,6 +241,9 @@ def summary(r: StudyRun, wall_s: float) -> dict:
                             "predicted": c.predicted, "gap_percent": 100 * c.gap,
                             "flagged": c.flagged} for c in r.checks],
                 "changes": json.loads(r.changes.to_json(orient="records"))},
+        "benefit_not_distinguishable_from_zero": not_distinguishable(r),
+        "bootstrap": {"resamples": bb.N_RESAMPLES, "confidence": bb.CONFIDENCE,
+                      "rng_seed": bb.RNG_SEED},
         "runs": r.runs, "wall_s": round(wall_s, 2),
         "versions": provenance.versions(), "options": r.study.options()}
 
@@ -245,7 +277,17 @@ def report_md(r: StudyRun, tables: dict, summ: dict) -> str:
         "## Programme (programme.csv)", "",
         _md_table(tables["programme"]) if len(tables["programme"]) else "No works: nothing "
         "pays back at BCR >= min_bcr within the budgets.", "",
-        "## Sections (sections.csv)", "", _md_table(tables["sections"]), "",
+        "## Sections (sections.csv)", "",
+        f"`pv_benefit_low`–`pv_benefit_high`: the {bb.CONFIDENCE:.0%} interval of the tested "
+        f"strategy's PV benefit from {bb.N_RESAMPLES} bootstrap resamples of the seeds (one "
+        "draw for all levels). `strategy_tested` is the chosen strategy, or for a section "
+        "left alone its best alternative. Every strategy with its incremental BCR is in "
+        "alternatives.csv.", "", _md_table(tables["sections"]), "",
+        (f"**Chosen works whose benefit can't be told from zero:** "
+         f"{', '.join(summ['benefit_not_distinguishable_from_zero'])}."
+         if summ["benefit_not_distinguishable_from_zero"] else
+         "Every chosen works' benefit is above zero at this confidence (or nothing is "
+         "chosen)."), "",
         "## Budget use (budget.csv)", "", _md_table(tables["budget"]), "",
         "## Condition, lane-km shares (condition.csv)", "",
         "FHWA bands: good < 1.50 m/km, poor > 2.68 m/km. ![IRI](iri.png)", "",
@@ -265,7 +307,7 @@ def report_md(r: StudyRun, tables: dict, summ: dict) -> str:
         "optimum's NPV, `new_strategies` the sections whose best strategy changes.", "",
         "![tornado](tornado.png)", "", _md_table(tables["sensitivity"]), "",
         "## Files", "",
-        "programme.csv, budget.csv, condition.csv, sections.csv, check.csv, "
+        "programme.csv, budget.csv, condition.csv, sections.csv, alternatives.csv, check.csv, "
         "sensitivity.csv, summary.json, iri.png, tornado.png, sections.geojson "
         "(" + ("WGS84" if summ.get("wgs84") else
                "the network has no projection: local x/y in metres, see its note") + ").",
@@ -277,9 +319,10 @@ def write_all(r: StudyRun, wall_s: float) -> tuple:
     out = r.out_dir
     out.mkdir(parents=True, exist_ok=True)
     tables = {"programme": programme_table(r), "budget": budget_table(r),
-              "condition": condition_table(r), "sections": r.result.table(),
+              "condition": condition_table(r), "sections": sections_table(r),
               "check": check_table(r), "sensitivity": r.sensitivity}
     files = [_csv(out / f"{k}.csv", v) for k, v in tables.items()]
+    files.append(_csv(out / "alternatives.csv", alternatives_table(r)))
     gj = geojson(r)
     files.append(_text(out / "sections.geojson", json.dumps(gj, indent=1)))
     files += [_plot_iri(r, out / "iri.png"), _plot_tornado(r, out / "tornado.png")]

@@ -37,6 +37,7 @@ from ..maintenance import programme as pg
 from ..maintenance import road_user_cost as ruc
 from ..scenario import scenario_file as scn
 from ..scenario import schema
+from . import benefit_bootstrap as bb
 from . import cost_runs as cr
 from .prioritize import _number, scenario_iri
 
@@ -629,33 +630,41 @@ class StudyRun:
     changes: pd.DataFrame
     #: the programme's NPV under changed inputs (discount rate, value of time, growth...)
     sensitivity: pd.DataFrame
+    #: per section: the tested strategy's PV benefit with its 95 % interval from a
+    #: bootstrap over the seeds [currency], and whether it can be told from zero
+    benefits: pd.DataFrame
     runs: dict  #: simulation runs made and resumed, per batch [-]
     out_dir: Path  #: the study folder: levels/, states/, the report
     files: tuple  #: the report's files
     wall_s: float  #: wall time of the whole study [s]
 
 
-def run(path, out=None, set_values=(), jobs=None) -> StudyRun:
-    """The whole study into ``out`` (default out/NAME); see the module docstring."""
+def run(path, out=None, set_values=(), jobs=None, progress: bool = False) -> StudyRun:
+    """The whole study into ``out`` (default out/NAME); see the module docstring.
+    ``progress`` shows the level and check batches' progress bars."""
     t0 = time.perf_counter()
     st = load(path, set_values)
     out = Path(out) if out is not None else Path("out") / st.name
     lv, curves = cr.run_levels(st.base, out / "levels", st.levels, st.seeds, st.base_set,
-                               jobs=jobs)
+                               jobs=jobs, progress=progress)
     memo = {}  # road-user cost by (section, IRI), shared with the sensitivity
     result = solve(st, programme_of(st, curves, memo=memo))
     states = {"today": dict(st.iri_today),
               **{f"year{y}": state_in_year(st, result, y) for y in st.check_years}}
     sv, tables = cr.run_states(st.base, out / "states", states, st.seeds, st.base_set,
-                               jobs=jobs)
+                               jobs=jobs, progress=progress)
     full = cr.full_states(st.base, states)
     checks = cr.check(curves, tables, full, st.unit)
     changes = cr.changes_table(checks, "today")
     sens = sensitivity(st, curves, result, memo)
+    sums = bb.section_sums(cr.level_tables(lv),
+                           {x.section.section_id: x.edges for x in st.sections})
+    benefits = bb.intervals(result, sums, st.unit, st.discount_rate,
+                            st.traffic_growth_per_yr, st.periods_per_year)
     runs = {"levels_ran": lv.ran, "levels_resumed": lv.skipped, "states_ran": sv.ran,
             "states_resumed": sv.skipped}
     from . import programme_report
-    partial = StudyRun(st, result, curves, checks, changes, sens, runs, out, (), 0.0)
+    partial = StudyRun(st, result, curves, checks, changes, sens, benefits, runs, out, (), 0.0)
     files = programme_report.write_all(partial, time.perf_counter() - t0)
     return dataclasses.replace(partial, files=files, wall_s=time.perf_counter() - t0)
 
