@@ -109,8 +109,9 @@ def _cmd_prioritize(args) -> int:
               f"benefit {ss['benefit_per_year']:,.0f} {cur}/year, "
               f"BCR {ss['present_value'] / ss['cost']:.2f}")
     else:
-        print("\nno treatment qualifies within the budget (a positive benefit, distinguishable"
-              " from zero across the seeds unless only_significant = false)")
+        print(f"\nno treatment qualifies within the budget (BCR >= min_bcr = "
+              f"{r.study.min_bcr:g}, and a benefit distinguishable from zero across the seeds "
+              f"unless only_significant = false)")
     print(f"\nreport: {r.out_dir / 'report'}")
     if r.failed_runs:
         print(f"{r.failed_runs} run(s) failed; see the manifests", file=sys.stderr)

@@ -109,6 +109,10 @@ def markdown(r) -> str:
                   + (" and are not funded (`only_significant = true`)"
                      if st.only_significant else "") + ". More seeds narrow the intervals.",
                   ""]
+    below = int((r.ranking["bcr"] < st.min_bcr).sum())
+    lines += [f"The package maximises net present value with BCR >= {st.min_bcr:g} "
+              f"(`min_bcr`); {below} of {len(r.ranking)} treatment(s) are below that ratio.",
+              ""]
     if not r.chosen:
         lines.append("No treatment qualifies within the budget.")
     else:

@@ -216,9 +216,9 @@ def _blocks_of(path: Path, src) -> list:
         else:
             raise _err(src, "sections_from", f"{path}: treatment {t.get('name')!r} gives no "
                                              f"edges or street")
-        if ids and frozenset(ids) not in seen:
+        if ids and frozenset(ids) not in seen:  # named by the first treatment over them
             seen.add(frozenset(ids))
-            out.append((str(t["name"]).split(",")[0], ids, None))
+            out.append((str(t["name"]), ids, None))
     return out
 
 
@@ -237,8 +237,11 @@ def _sections(specs, src, edges: pd.DataFrame, iri: pd.Series, rate: float) -> t
         used.update({e: name for e in ids})
         rows = table.loc[list(ids)]
         lane_m = rows["length_m"] * rows["lanes"]
-        length = float(rows["length_m"].mean())
-        lanes = max(1, round(float(lane_m.sum()) / length))
+        # lanes: the lane-metres over the longest edge (two directions of one lane: 2); the
+        # length then carries the lane-metres exactly, so lane-km and area are exact for
+        # any mix of parallel and consecutive edges
+        lanes = max(1, round(float(lane_m.sum()) / float(rows["length_m"].max())))
+        length = float(lane_m.sum()) / lanes
         iri0 = float((iri.loc[list(ids)] * lane_m).sum() / lane_m.sum())
         sec = pg.Section(name, length, width or lanes * LANE_WIDTH_M, lanes, iri0, rate)
         out.append(StudySection(sec, tuple(ids)))
