@@ -41,8 +41,14 @@ def test_a_sections_sum_costs_what_the_curves_cost_row_by_row():
     iri = np.array([0.5, 1.0, 2.2, 4.7, 6.0, 9.0])  # outside the levels too
     for s, sid in enumerate(sums.sections):
         got = bb.cost_at(sums.mean()[:, s], sums.levels, sums.classes, iri, unit)
-        want = [ruc.section_cost(curves, EDGES[sid], float(x), unit) for x in iri]
+        mask = curves.keys["edge_id"].isin(EDGES[sid]).to_numpy()
+        want = []
+        for x in iri:  # row by row, as the curves cost a network state
+            rows, _ = curves.at(np.full(len(curves.keys), x))
+            want.append(float(ruc.cost_rows(rows[mask], unit)["cost"].sum()))
         assert got == pytest.approx(want, rel=1e-12)
+        assert [ruc.section_cost(curves, EDGES[sid], float(x), unit) for x in iri] == \
+            pytest.approx(want, rel=1e-12)
 
 
 def _programme(tables, sums, unit):

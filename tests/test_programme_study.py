@@ -286,3 +286,31 @@ def test_routine_cost_by_iri_is_linear_between_points_and_flat_beyond(tmp_path):
     lane_km = a.section.lane_km
     assert a.routine[0] == pytest.approx([f(v) * lane_km for v in a.iri[0]])
     assert st.options()["routine_cost_by_iri"] == [[2.0, 4.0], [100.0, 300.0]]
+
+
+@pytest.mark.sumo
+def test_switch_points_are_where_the_optimum_changes(done):
+    """Resumed (no runs): at each reported switch point the optimum differs from the chosen
+    programme, and just inside it, it doesn't."""
+    from sumo_mobility.maintenance import programme as pg
+    study, out = done
+    r = ps.run(study, out)
+    assert (out / "switch_points.csv").is_file()
+    chosen = {k: v.name for k, v in r.result.strategy_by_section.items()}
+    step = 100 * ps.SWITCH_RANGE / 2 ** ps.SWITCH_STEPS
+
+    def optimum(param, percent):
+        f = 1 + percent / 100
+        kw = {"value_of_time": {"unit": ps.scale_vot(r.study.unit, f)},
+              "discount_rate": {"discount_rate": r.study.discount_rate * f},
+              "works_costs": {"cost_factor": f}}[param]
+        res = pg.solve(ps.programme_of(r.study, r.curves, **kw), min_bcr=r.study.min_bcr)
+        return {k: v.name for k, v in res.strategy_by_section.items()}
+
+    assert len(r.switches) == 6
+    found = r.switches.dropna(subset=["switch_percent"])
+    assert len(found), "the reduced study's optimum should change somewhere within ±50 %"
+    for row in found.itertuples():
+        assert optimum(row.parameter, row.switch_percent) != chosen, row
+        inside = row.switch_percent - math.copysign(step, row.switch_percent)
+        assert optimum(row.parameter, inside) == chosen, row

@@ -240,6 +240,8 @@ class Curves:
     keys: pd.DataFrame  # edge_id, vehicle_class: the rows
     values: dict = field(repr=False)
     edges: tuple = ()
+    #: :func:`class_sums` by edge set, filled as sections are costed (the curves don't change)
+    sums_cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def at(self, iri_per_row) -> tuple[pd.DataFrame, np.ndarray]:
         """The quantities of every row at its IRI (one per row), and which rows were clamped
@@ -354,9 +356,45 @@ def _names(edges) -> list:
     return [str(e) for e in ([edges] if isinstance(edges, str) else edges)]
 
 
+def class_sums(curves: Curves, edges) -> tuple[tuple, np.ndarray]:
+    """A section's curve: its rows' quantities summed per vehicle class, (levels, classes,
+    QUANTITIES).  All its rows take the section's IRI, so the interpolation weights are
+    shared and the sum costs what the rows cost one by one (:func:`sums_cost`)."""
+    key = frozenset(str(e) for e in edges)
+    if key not in curves.sums_cache:
+        curves.sums_cache[key] = _class_sums(curves, key)
+    return curves.sums_cache[key]
+
+
+def _class_sums(curves: Curves, edges) -> tuple[tuple, np.ndarray]:
+    sub = curves.subset(edges)
+    classes = tuple(sorted(sub.keys["vehicle_class"].unique()))
+    idx = sub.keys["vehicle_class"].map({c: i for i, c in enumerate(classes)}).to_numpy()
+    m = np.zeros((len(curves.levels_m_per_km), len(classes), len(QUANTITIES)))
+    for k, q in enumerate(QUANTITIES):
+        for c in range(len(classes)):
+            m[:, c, k] = sub.values[q][idx == c].sum(axis=0)
+    return classes, m
+
+
+def sums_cost(levels, classes: tuple, m: np.ndarray, iri, unit: UnitCosts) -> np.ndarray:
+    """Road-user cost [currency per period] of summed quantities ``m`` (..., levels,
+    classes, QUANTITIES) at each IRI of ``iri``: (..., len(iri)).  IRIs outside the levels
+    take the nearest level's quantities, as :meth:`Curves.at` does."""
+    lv, x = np.asarray(levels, float), np.atleast_1d(np.asarray(iri, float))
+    i = np.clip(np.searchsorted(lv, x, side="right") - 1, 0, len(lv) - 2)
+    w = np.clip((x - lv[i]) / (lv[i + 1] - lv[i]), 0.0, 1.0)[:, None, None]
+    v = np.take(m, i, axis=-3) * (1.0 - w) + np.take(m, i + 1, axis=-3) * w
+    vot = np.array([unit.of(c).value_of_time_per_vehicle_h for c in classes])
+    per_km = np.array([unit.of(c).repair_per_km(x) + unit.of(c).tyre_per_km(x)
+                       for c in classes]).reshape(len(classes), x.size).T
+    h, fuel, km = (v[..., k] for k in range(len(QUANTITIES)))
+    return (h * vot + fuel * unit.fuel_price_per_l + km * per_km).sum(axis=-1)
+
+
 def _uniform_cost(curves: Curves, x: float, unit: UnitCosts) -> float:
-    rows, _ = curves.at(np.full(len(curves.keys), x))
-    return float(cost_rows(rows, unit)["cost"].sum())
+    classes, m = class_sums(curves, curves.keys["edge_id"].unique())
+    return float(sums_cost(curves.levels_m_per_km, classes, m, [x], unit)[0])
 
 
 def section_cost(curves: Curves, edges, iri_m_per_km: float, unit: UnitCosts) -> float:
@@ -388,15 +426,17 @@ def programme_cost(curves: Curves, unit: UnitCosts, section_edges: dict,
         if unknown:
             raise RoadUserCostError(f"section_edges[{sid!r}]: edges not in the network: "
                                     f"{unknown[:10]}")
-    # each section's rows cut out once: a programme costs thousands of (section, IRI)
-    own = {sid: curves.subset(_names(edges)) for sid, edges in section_edges.items()}
+    # each section's curve summed once: a programme costs thousands of (section, IRI)
+    own = {sid: class_sums(curves, _names(edges)) for sid, edges in section_edges.items()}
+    levels = curves.levels_m_per_km
 
     def road_user_cost(section, year: int, iri_m_per_km: float) -> float:
         sid = getattr(section, "section_id", section)
         if sid not in own:
             raise RoadUserCostError(f"section {sid!r} has no edges in section_edges")
         x = check_iri(iri_m_per_km, "iri_m_per_km")
-        return periods_per_year * _uniform_cost(own[sid], x, unit)
+        classes, m = own[sid]
+        return periods_per_year * float(sums_cost(levels, classes, m, [x], unit)[0])
 
     return road_user_cost
 
@@ -404,4 +444,4 @@ def programme_cost(curves: Curves, unit: UnitCosts, section_edges: dict,
 __all__ = ["CLASSES", "QUANTITIES", "COST_COLUMNS", "RoadUserCostError", "ClassCosts",
            "UnitCosts", "cost_rows", "check_iri", "check_levels", "seed_means", "Curves",
            "build_curves", "StateCost", "check_state", "cost_state", "section_cost",
-           "programme_cost"]
+           "programme_cost", "class_sums", "sums_cost"]

@@ -84,21 +84,9 @@ def section_sums(tables, section_edges: dict) -> SectionSums:
 
 def cost_at(m: np.ndarray, levels: np.ndarray, classes: tuple, iri: np.ndarray,
             unit: ruc.UnitCosts) -> np.ndarray:
-    """Road-user cost per period of one section at each IRI of ``iri`` [currency].
-
-    m : (..., levels, classes, QUANTITIES), e.g. (resamples, levels, ...) for many at once;
-        IRIs outside the levels take the nearest level's quantities (as ``Curves.at``)
-    Returns (..., len(iri)).
-    """
-    x = np.asarray(iri, float)
-    i = np.clip(np.searchsorted(levels, x, side="right") - 1, 0, len(levels) - 2)
-    w = np.clip((x - levels[i]) / (levels[i + 1] - levels[i]), 0.0, 1.0)[:, None, None]
-    v = np.take(m, i, axis=-3) * (1.0 - w) + np.take(m, i + 1, axis=-3) * w
-    vot = np.array([unit.of(c).value_of_time_per_vehicle_h for c in classes])
-    per_km = np.array([unit.of(c).repair_per_km(x) + unit.of(c).tyre_per_km(x)
-                       for c in classes]).T  # (iri, classes)
-    h, fuel, km = (v[..., k] for k in range(len(ruc.QUANTITIES)))
-    return (h * vot + fuel * unit.fuel_price_per_l + km * per_km).sum(axis=-1)
+    """Road-user cost per period of one section at each IRI of ``iri`` [currency], from its
+    quantities ``m`` (..., levels, classes, QUANTITIES): ``road_user_cost.sums_cost``."""
+    return ruc.sums_cost(levels, classes, m, iri, unit)
 
 
 def _tested(a: pg.Appraisal, chosen: int) -> int:

@@ -11,6 +11,7 @@ sections.csv    per section: strategy, PV cost and benefit, NPV, BCR, NPV/cost, 
 alternatives.csv every strategy of every section, with its incremental BCR
 check.csv       simulated vs predicted road-user cost per checked state, and the changes
 sensitivity.csv value of time, discount rate, works costs ±20 %, re-solved without runs
+switch_points.csv where a change of each of them first alters the optimal programme
 summary.json    NPV, BCR, EIRR, status, the gap, versions, options
 iri.png, tornado.png, sections.geojson, report.md
 """
@@ -306,9 +307,13 @@ def report_md(r: StudyRun, tables: dict, summ: dict) -> str:
         "`chosen_within_budgets` whether it still fits the budgets, `npv_optimal` the new "
         "optimum's NPV, `new_strategies` the sections whose best strategy changes.", "",
         "![tornado](tornado.png)", "", _md_table(tables["sensitivity"]), "",
+        "Where the optimum first changes (switch_points.csv): the smallest change of each "
+        "parameter, up to ±50 %, at which the optimal programme differs, found by bisection "
+        "to under half a per cent; empty where it holds over the whole range.", "",
+        _md_table(tables["switch_points"], "{:+.1f}"), "",
         "## Files", "",
         "programme.csv, budget.csv, condition.csv, sections.csv, alternatives.csv, check.csv, "
-        "sensitivity.csv, summary.json, iri.png, tornado.png, sections.geojson "
+        "sensitivity.csv, switch_points.csv, summary.json, iri.png, tornado.png, sections.geojson "
         "(" + ("WGS84" if summ.get("wgs84") else
                "the network has no projection: local x/y in metres, see its note") + ").",
         "", f"Runs: {r.runs}.", ""]
@@ -320,7 +325,8 @@ def write_all(r: StudyRun, wall_s: float) -> tuple:
     out.mkdir(parents=True, exist_ok=True)
     tables = {"programme": programme_table(r), "budget": budget_table(r),
               "condition": condition_table(r), "sections": sections_table(r),
-              "check": check_table(r), "sensitivity": r.sensitivity}
+              "check": check_table(r), "sensitivity": r.sensitivity,
+              "switch_points": r.switches}
     files = [_csv(out / f"{k}.csv", v) for k, v in tables.items()]
     files.append(_csv(out / "alternatives.csv", alternatives_table(r)))
     gj = geojson(r)

@@ -617,6 +617,55 @@ def sensitivity(st: ProgrammeStudy, curves: ruc.Curves, base: pg.ProgrammeResult
     return pd.DataFrame(rows)
 
 
+#: the widest change the switch-point search looks at, and its bisection steps (the point
+#: is found to 50 % / 2**7, under half a per cent)
+SWITCH_RANGE = 0.50
+SWITCH_STEPS = 7
+
+
+def switch_points(st: ProgrammeStudy, curves: ruc.Curves, base: pg.ProgrammeResult,
+                  memo: dict | None = None) -> pd.DataFrame:
+    """Where a change of each sensitivity parameter first alters the optimal programme:
+    per parameter and direction, the smallest change up to ±``SWITCH_RANGE`` at which the
+    optimum's strategies differ, found by bisection (it assumes one switch in the range;
+    "none" where the optimum at the range's end is the same programme), and the strategies
+    just past it."""
+    chosen = {k: v.name for k, v in base.strategy_by_section.items()}
+    shared = {} if memo is None else memo
+
+    def optimum(param: str, f: float) -> dict | None:
+        kw = {"value_of_time": {"unit": scale_vot(st.unit, f), "memo": {}},
+              "discount_rate": {"discount_rate": st.discount_rate * f, "memo": shared},
+              "works_costs": {"cost_factor": f, "memo": shared}}[param]
+        try:
+            r = pg.solve(programme_of(st, curves, **kw), min_bcr=st.min_bcr)
+        except pg.ProgrammeError:
+            return None
+        return {k: v.name for k, v in r.strategy_by_section.items()}
+
+    rows = []
+    for param in ("value_of_time", "discount_rate", "works_costs"):
+        for sign in (-1, 1):
+            far = optimum(param, 1 + sign * SWITCH_RANGE)
+            row = {"parameter": param, "direction": "down" if sign < 0 else "up",
+                   "switch_percent": math.nan, "new_strategies": ""}
+            if far != chosen:
+                lo, hi, past = 0.0, SWITCH_RANGE, far
+                for _ in range(SWITCH_STEPS):
+                    mid = (lo + hi) / 2
+                    got = optimum(param, 1 + sign * mid)
+                    if got == chosen:
+                        lo = mid
+                    else:
+                        hi, past = mid, got
+                row["switch_percent"] = 100 * sign * hi
+                row["new_strategies"] = ("(no feasible programme)" if past is None else
+                                         "; ".join(f"{k}: {v}" for k, v in past.items()
+                                                   if v != chosen[k]))
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
 # -- running -----------------------------------------------------------------------------
 
 @dataclass(frozen=True, eq=False)
@@ -633,6 +682,8 @@ class StudyRun:
     changes: pd.DataFrame
     #: the programme's NPV under changed inputs (discount rate, value of time, growth...)
     sensitivity: pd.DataFrame
+    #: per parameter and direction, the change [%] at which the optimum first changes
+    switches: pd.DataFrame
     #: per section: the tested strategy's PV benefit with its 95 % interval from a
     #: bootstrap over the seeds [currency], and whether it can be told from zero
     benefits: pd.DataFrame
@@ -660,6 +711,7 @@ def run(path, out=None, set_values=(), jobs=None, progress: bool = False) -> Stu
     checks = cr.check(curves, tables, full, st.unit)
     changes = cr.changes_table(checks, "today")
     sens = sensitivity(st, curves, result, memo)
+    switches = switch_points(st, curves, result, memo)
     sums = bb.section_sums(cr.level_tables(lv),
                            {x.section.section_id: x.edges for x in st.sections})
     benefits = bb.intervals(result, sums, st.unit, st.discount_rate,
@@ -667,11 +719,12 @@ def run(path, out=None, set_values=(), jobs=None, progress: bool = False) -> Stu
     runs = {"levels_ran": lv.ran, "levels_resumed": lv.skipped, "states_ran": sv.ran,
             "states_resumed": sv.skipped}
     from . import programme_report
-    partial = StudyRun(st, result, curves, checks, changes, sens, benefits, runs, out, (), 0.0)
+    partial = StudyRun(st, result, curves, checks, changes, sens, switches, benefits, runs,
+                       out, (), 0.0)
     files = programme_report.write_all(partial, time.perf_counter() - t0)
     return dataclasses.replace(partial, files=files, wall_s=time.perf_counter() - t0)
 
 
 __all__ = ["FLEXIBLE_RATE_PER_YR", "LANE_WIDTH_M", "ProgrammeStudy", "ProgrammeStudyError",
            "StudyRun", "StudySection", "fixed_npv", "load", "programme_of", "run", "scale_vot",
-           "sensitivity", "solve", "state_in_year", "within_budgets"]
+           "sensitivity", "solve", "state_in_year", "switch_points", "within_budgets"]
