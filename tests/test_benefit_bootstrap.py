@@ -78,7 +78,12 @@ def test_intervals_hold_the_estimate_and_tell_signal_from_noise():
             <= b.loc[sid, "pv_benefit_high"]
     assert b.loc["A", "benefit_distinguishable"]
     assert not b.loc["B", "benefit_distinguishable"]
-    assert b.loc["B", "pv_benefit_low"] < 0 < b.loc["B", "pv_benefit_high"]
+    assert b.loc["B", "pv_road_user_saving_low"] < 0 < b.loc["B", "pv_road_user_saving_high"]
+    # the residual value is in the benefit, not in the road-user saving the test is made on
+    for sid in "AB":
+        assert b.loc[sid, "pv_benefit"] - b.loc[sid, "pv_road_user_saving"] == pytest.approx(
+            b.loc[sid, "pv_benefit_low"] - b.loc[sid, "pv_road_user_saving_low"])
+        assert b.loc[sid, "pv_benefit"] > b.loc[sid, "pv_road_user_saving"]
     # the same study, the same intervals
     again = bb.intervals(r, sums, unit, 0.05, 0.02, 300.0).set_index("section_id")
     pd.testing.assert_frame_equal(b, again)

@@ -101,8 +101,12 @@ def intervals(result: pg.ProgrammeResult, sums: SectionSums, unit: ruc.UnitCosts
               discount_rate: float, traffic_growth_per_yr: float, periods_per_year: float,
               n: int = N_RESAMPLES, seed: int = RNG_SEED) -> pd.DataFrame:
     """Per section: the tested strategy (chosen, or the best alternative of a section left
-    alone), its PV benefit [currency] with the bootstrap's interval, the NPV's interval, and
-    whether the benefit can be told from zero (the interval's low end above 0)."""
+    alone), its PV road-user saving, PV benefit and NPV [currency] with the bootstrap's
+    intervals, and whether the benefit can be told from zero.
+
+    That test is on the road-user saving, the part the runs measure: a residual value
+    (works late in the period keep most of their cost as residual) or a routine saving
+    doesn't make the roads' users better off, so it can't make a benefit "significant"."""
     rng = np.random.default_rng(seed)
     ns = len(sums.seeds)
     draws = rng.integers(0, ns, size=(n, ns))
@@ -128,12 +132,13 @@ def intervals(result: pg.ProgrammeResult, sums: SectionSums, unit: ruc.UnitCosts
         # residual) doesn't depend on the runs
         fixed = float(a.pv_benefit[k]) - float(
             (a.road_user[0] - a.road_user[k]) @ eco.discount_factors(discount_rate, years))
-        benefit = fixed + saving
-        low, high = (np.percentile(benefit, [lo_q, hi_q]) if ns > 1 else (math.nan,) * 2)
+        low, high = (np.percentile(saving, [lo_q, hi_q]) if ns > 1 else (math.nan,) * 2)
         cost = float(a.pv_capital[k])
-        row |= {"pv_benefit": float(a.pv_benefit[k]), "pv_benefit_low": float(low),
-                "pv_benefit_high": float(high), "npv_low": float(low) - cost,
-                "npv_high": float(high) - cost,
+        row |= {"pv_benefit": float(a.pv_benefit[k]),
+                "pv_road_user_saving": float(a.pv_benefit[k]) - fixed,
+                "pv_road_user_saving_low": float(low), "pv_road_user_saving_high": float(high),
+                "pv_benefit_low": fixed + float(low), "pv_benefit_high": fixed + float(high),
+                "npv_low": fixed + float(low) - cost, "npv_high": fixed + float(high) - cost,
                 "benefit_distinguishable": bool(ns > 1 and low > 0),
                 "note": "" if ns > 1 else "one seed: no interval"}
         rows.append(row)

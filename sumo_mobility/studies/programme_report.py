@@ -84,7 +84,8 @@ def programme_table(r: StudyRun) -> pd.DataFrame:
 def sections_table(r: StudyRun) -> pd.DataFrame:
     """The solver's section table with the bootstrap's benefit interval of each section's
     tested strategy (the chosen one, or the best alternative of a section left alone)."""
-    cols = ["section_id", "strategy_tested", "pv_benefit_low", "pv_benefit_high", "npv_low",
+    cols = ["section_id", "strategy_tested", "pv_road_user_saving", "pv_road_user_saving_low",
+            "pv_road_user_saving_high", "pv_benefit_low", "pv_benefit_high", "npv_low",
             "npv_high", "benefit_distinguishable", "note"]
     b = r.benefits.reindex(columns=cols)
     return r.result.table().merge(b, on="section_id", how="left")
@@ -279,11 +280,13 @@ def report_md(r: StudyRun, tables: dict, summ: dict) -> str:
         _md_table(tables["programme"]) if len(tables["programme"]) else "No works: nothing "
         "pays back at BCR >= min_bcr within the budgets.", "",
         "## Sections (sections.csv)", "",
-        f"`pv_benefit_low`–`pv_benefit_high`: the {bb.CONFIDENCE:.0%} interval of the tested "
-        f"strategy's PV benefit from {bb.N_RESAMPLES} bootstrap resamples of the seeds (one "
-        "draw for all levels). `strategy_tested` is the chosen strategy, or for a section "
-        "left alone its best alternative. Every strategy with its incremental BCR is in "
-        "alternatives.csv.", "", _md_table(tables["sections"]), "",
+        f"`*_low`–`*_high`: the {bb.CONFIDENCE:.0%} intervals of the tested strategy's PV "
+        f"road-user saving, PV benefit and NPV from {bb.N_RESAMPLES} bootstrap resamples of "
+        "the seeds (one draw for all levels); `benefit_distinguishable`: the road-user "
+        "saving's interval lies above zero (residual values and routine savings don't count "
+        "there). `strategy_tested` is the chosen strategy, or for a section left alone its "
+        "best alternative. Every strategy with its incremental BCR is in alternatives.csv.",
+        "", _md_table(tables["sections"]), "",
         (f"**Chosen works whose benefit can't be told from zero:** "
          f"{', '.join(summ['benefit_not_distinguishable_from_zero'])}."
          if summ["benefit_not_distinguishable_from_zero"] else
