@@ -85,9 +85,9 @@ def sections_table(r: StudyRun) -> pd.DataFrame:
     """The solver's section table with the bootstrap's benefit interval of each section's
     tested strategy (the chosen one, or the best alternative of a section left alone)."""
     cols = ["section_id", "strategy_tested", "pv_road_user_saving", "pv_road_user_saving_low",
-            "pv_road_user_saving_high", "pv_benefit_low", "pv_benefit_high", "npv_low",
-            "npv_high", "benefit_distinguishable", "note"]
-    b = r.benefits.reindex(columns=cols)
+            "pv_road_user_saving_high", "pv_benefit", "pv_benefit_low", "pv_benefit_high",
+            "npv_low", "npv_high", "benefit_distinguishable", "note"]
+    b = r.benefits.reindex(columns=cols).rename(columns={"pv_benefit": "tested_pv_benefit"})
     return r.result.table().merge(b, on="section_id", how="left")
 
 
