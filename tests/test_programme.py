@@ -406,20 +406,27 @@ def test_window_that_never_opens():
         pg.enumerate_strategies(_small().sections[0], CATALOGUE, 15, windows={"reseal": (-3, -1)})
 
 
-def test_targets_no_programme_can_meet_name_the_year():
+@pytest.mark.parametrize("how", ["solve", "check_targets"])
+def test_targets_no_programme_can_meet_name_the_year(how):
+    """solve and check_targets (the feasibility check before any run) say the same."""
+    run = (lambda p: solve(p, min_bcr=0.0)) if how == "solve" else \
+        (lambda p: pg.check_targets(p, min_bcr=0.0))
     # Every treatment is barred before year 2, so in year 1 S1 (2 of the 3.6 lane-km) is poor.
     p = _small(windows={"reseal": (2, 14), "overlay": (2, 14), "reconstruct": (2, 14)},
                max_poor_share={1: 0.2, 5: 0.2}, routine_cost_per_lane_km_yr=0.0)
     with pytest.raises(ProgrammeError, match=r"target of year 1 \(at most 20.0% of lane-km "
                                              r"poor\) can't be met.*least poor share that year is "
                                              r"55.6%"):
-        solve(p, min_bcr=0.0)
+        run(p)
     # Possible in year 5, but not with 1,000 a year.
     p = _small(max_poor_share={5: 0.2}, budget_by_yr={t: 1000.0 for t in range(15)})
     with pytest.raises(ProgrammeError, match=r"target of year 5 .* within the budgets and "
                                              r"conflicts: the least poor share they allow that "
                                              r"year is 100.0%"):
-        solve(p, min_bcr=0.0)
+        run(p)
+    # ... and with the money it is possible: check_targets passes where solve solves
+    p = _small(max_poor_share={5: 0.2})
+    run(p)
 
 
 def test_targets_each_possible_but_not_together_name_the_year():

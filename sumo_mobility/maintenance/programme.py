@@ -915,6 +915,22 @@ def _diagnose(programme: Programme, model: Model, min_bcr: float, options: dict)
     return "HiGHS reports the programme infeasible, but no target year is at fault (a bug?)"
 
 
+def check_targets(programme: Programme, min_bcr: float = 0.0,
+                  time_limit_s: float = DEFAULT_TIME_LIMIT_S) -> None:
+    """Raise ``ProgrammeError`` naming the year if no programme can meet the condition
+    targets within the budgets and conflicts: a feasibility problem (no objective), so it
+    needs no road-user costs and is quick, e.g. before the runs that give them."""
+    if not programme.max_poor_share:
+        return
+    options = _options(time_limit_s, 0.0)
+    model = build_model(programme, min_bcr)
+    args = model.milp_args()
+    args["c"] = np.zeros_like(args["c"])  # only feasibility matters here
+    res = milp(**args, options=options)
+    if res.status == 2:
+        raise ProgrammeError(_diagnose(programme, model, min_bcr, options))
+
+
 def solve(programme: Programme, min_bcr: float = 1.0,
           time_limit_s: float = DEFAULT_TIME_LIMIT_S,
           mip_rel_gap: float = 0.0) -> ProgrammeResult:
@@ -1073,4 +1089,4 @@ __all__ = ["GOOD_BELOW_M_PER_KM", "POOR_ABOVE_M_PER_KM", "PLACEHOLDER_RUC_PER_VE
            "PLACEHOLDER_RUC_PER_VEH_KM_PER_IRI", "Appraisal", "Model", "Programme",
            "ProgrammeError", "ProgrammeResult", "Section", "SectionResult", "Strategy",
            "Treatment", "appraise", "appraise_all", "build_model", "enumerate_strategies",
-           "iri_path", "placeholder_road_user_cost", "select_works", "solve"]
+           "iri_path", "placeholder_road_user_cost", "select_works", "check_targets", "solve"]

@@ -371,7 +371,7 @@ def _check_programme(st: ProgrammeStudy) -> None:
             raise _err(st.source, f"section {sid!r}", str(exc)) from None
     if st.max_poor_share is not None:
         try:
-            pg.solve(p, min_bcr=0.0)
+            pg.check_targets(p, min_bcr=0.0)
         except pg.ProgrammeError as exc:
             raise _err(st.source, "max_poor_share", f"{exc} (max_poor_share = "
                                                     f"{st.max_poor_share!r}; raise the "
