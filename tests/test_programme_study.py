@@ -314,3 +314,29 @@ def test_switch_points_are_where_the_optimum_changes(done):
         assert optimum(row.parameter, row.switch_percent) != chosen, row
         inside = row.switch_percent - math.copysign(step, row.switch_percent)
         assert optimum(row.parameter, inside) == chosen, row
+
+
+BOLOGNA_REDUCED = ["levels=[1.0, 4.0]", "seeds=[1]", "set.sumo.end_s=300", "period_yr=3",
+                   "check_years=[0, 2]", "max_works=1"]
+
+
+@pytest.mark.sumo
+@pytest.mark.skipif(not BOLOGNA_NET.is_file(), reason="the Bologna network is not here")
+def test_the_bologna_study_runs_reduced(tmp_path):
+    """The shipped Bologna study, reduced (2 levels × 1 seed, 300 s, 3 years): the real
+    corridor's config runs, its six blocks are costed, and its GeoJSON is lon/lat."""
+    args = ["programme", str(SCEN / "programme_bologna.toml"), "--out", str(tmp_path),
+            "--no-progress"]
+    for s in BOLOGNA_REDUCED:
+        args += ["--set", s]
+    assert cli.main(args) == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert [s["section"] for s in summary["sections"]][0] == "Costa 1: west end (78[0]-53[0])"
+    assert len(summary["sections"]) == 6 and summary["status"] == "optimal"
+    assert summary["runs"]["levels_ran"] == 2
+    gj = json.loads((tmp_path / "sections.geojson").read_text())
+    assert gj["properties"]["wgs84"] is True
+    for f in gj["features"]:
+        for line in f["geometry"]["coordinates"]:
+            for lon, lat in line:  # Bologna
+                assert 11.2 < lon < 11.5 and 44.4 < lat < 44.6
