@@ -406,20 +406,27 @@ def test_window_that_never_opens():
         pg.enumerate_strategies(_small().sections[0], CATALOGUE, 15, windows={"reseal": (-3, -1)})
 
 
-def test_targets_no_programme_can_meet_name_the_year():
+@pytest.mark.parametrize("how", ["solve", "check_targets"])
+def test_targets_no_programme_can_meet_name_the_year(how):
+    """solve and check_targets (the feasibility check before any run) say the same."""
+    run = (lambda p: solve(p, min_bcr=0.0)) if how == "solve" else \
+        (lambda p: pg.check_targets(p, min_bcr=0.0))
     # Every treatment is barred before year 2, so in year 1 S1 (2 of the 3.6 lane-km) is poor.
     p = _small(windows={"reseal": (2, 14), "overlay": (2, 14), "reconstruct": (2, 14)},
                max_poor_share={1: 0.2, 5: 0.2}, routine_cost_per_lane_km_yr=0.0)
     with pytest.raises(ProgrammeError, match=r"target of year 1 \(at most 20.0% of lane-km "
                                              r"poor\) can't be met.*least poor share that year is "
                                              r"55.6%"):
-        solve(p, min_bcr=0.0)
+        run(p)
     # Possible in year 5, but not with 1,000 a year.
     p = _small(max_poor_share={5: 0.2}, budget_by_yr={t: 1000.0 for t in range(15)})
     with pytest.raises(ProgrammeError, match=r"target of year 5 .* within the budgets and "
                                              r"conflicts: the least poor share they allow that "
                                              r"year is 100.0%"):
-        solve(p, min_bcr=0.0)
+        run(p)
+    # ... and with the money it is possible: check_targets passes where solve solves
+    p = _small(max_poor_share={5: 0.2})
+    run(p)
 
 
 def test_targets_each_possible_but_not_together_name_the_year():
@@ -467,3 +474,37 @@ def test_bad_section_values_name_the_field():
 def test_poor_band_is_fhwas_170_in_per_mi():
     assert pg.POOR_ABOVE_M_PER_KM == pytest.approx(2.68, abs=0.005)
     assert pg.GOOD_BELOW_M_PER_KM == pytest.approx(1.50, abs=0.005)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_select_works_is_the_one_year_programme(seed):
+    """prioritize's package (select_works) and the programme's solve agree on programmes of
+    one year with one works per section, conflicts included."""
+    rng = np.random.default_rng(100 + seed)
+    n = int(rng.integers(5, 12))
+    sections = [Section(f"S{i}", float(rng.uniform(300, 2000)), 7.0, 2,
+                        float(rng.uniform(2.0, 5.0)), 0.05) for i in range(n)]
+    tr = Treatment("overlay", 22.0, 1.2, 12.0)
+    strategies = {s.section_id: [Strategy(s.section_id, ((0, tr),))] for s in sections}
+    coef = {s.section_id: (s.area_m2 * float(rng.uniform(0.5, 8.0)), 0.0) for s in sections}
+    budget = float(sum(s.cost_of(tr) for s in sections) * rng.uniform(0.2, 0.7))
+    pairs = list(itertools.combinations(range(n), 2))
+    conflicts = [pairs[i] for i in rng.choice(len(pairs), size=3, replace=False)]
+    p = Programme(sections, (tr,), 1, 0.06, budget_by_yr={0: budget}, strategies=strategies,
+                  road_user_cost=_ruc(coef),
+                  conflicts=[(f"S{a}", f"S{b}") for a, b in conflicts])
+    r = solve(p, min_bcr=1.0)
+    want = [i for i, s in enumerate(r.sections) if not s.strategy.is_do_nothing]
+    apps = pg.appraise_all(p)
+    npv = np.array([a.npv[1] if a.bcr[1] >= 1.0 else 0.0 for a in apps])
+    cost = np.array([a.pv_capital[1] for a in apps])
+    got = pg.select_works(npv, cost, budget, conflicts)
+    assert got == want
+    assert cost[got].sum() <= budget
+
+
+def test_select_works_rejects_mismatched_input():
+    with pytest.raises(pg.ProgrammeError, match="same length"):
+        pg.select_works([1.0, 2.0], [1.0], 10.0)
+    with pytest.raises(pg.ProgrammeError, match="budget"):
+        pg.select_works([1.0], [1.0], -1.0)
