@@ -109,8 +109,9 @@ def _cmd_prioritize(args) -> int:
               f"benefit {ss['benefit_per_year']:,.0f} {cur}/year, "
               f"BCR {ss['present_value'] / ss['cost']:.2f}")
     else:
-        print("\nno treatment qualifies within the budget (a positive benefit, distinguishable"
-              " from zero across the seeds unless only_significant = false)")
+        print(f"\nno treatment qualifies within the budget (BCR >= min_bcr = "
+              f"{r.study.min_bcr:g}, and a benefit distinguishable from zero across the seeds "
+              f"unless only_significant = false)")
     print(f"\nreport: {r.out_dir / 'report'}")
     if r.failed_runs:
         print(f"{r.failed_runs} run(s) failed; see the manifests", file=sys.stderr)
@@ -121,7 +122,8 @@ def _cmd_programme(args) -> int:
     from .scenario.scenario_file import parse_set
     from .studies import programme_study as ps
 
-    r = ps.run(args.study, args.out, set_values=parse_set(args.set), jobs=args.jobs)
+    r = ps.run(args.study, args.out, set_values=parse_set(args.set), jobs=args.jobs,
+               progress=not args.no_progress)
     res, cur = r.result, r.study.unit.currency
     print(f"{r.study.name}: {len(r.study.sections)} sections, {r.study.period_yr} years, "
           f"{res.status}")
@@ -351,7 +353,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", "-j", type=_at_least_one,
                    help="SUMO processes at a time, >= 1 (default: the cores)")
     p.add_argument("--no-progress", action="store_true",
-                   help="no progress output (the runs print none)")
+                   help="no progress bars for the level and check runs")
     p.set_defaults(func=_cmd_programme)
 
     iri = sub.add_parser("iri", help="IRI on networks: show, apply, from-points")
