@@ -83,17 +83,22 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker("quick")
 
 
-def workers_of(out: Path) -> list[int]:
-    """The pids of batch run processes (``sumo_mobility.studies.worker``) working under ``out``."""
-    found = []
+def runs_of(out: Path, batch_pid: int | None = None) -> list[int]:
+    """The pids of the batch's run processes working under ``out`` (a run's process, forked
+    or spawned, works in its folder under ``out/.work``) and, given the batch's pid, of its
+    fork server."""
+    found, work = [], str(out / ".work") + os.sep
+    server = f"sumo_mobility.studies.forkserver {batch_pid}"
     for p in Path("/proc").iterdir():
-        if p.name.isdigit():
-            try:
-                cmd = (p / "cmdline").read_bytes().replace(b"\0", b" ").decode()
-            except OSError:
-                continue
-            if "sumo_mobility.studies.worker" in cmd and str(out) in cmd:
-                found.append(int(p.name))
+        if not p.name.isdigit():
+            continue
+        try:
+            cwd = os.readlink(p / "cwd") + os.sep
+            cmd = (p / "cmdline").read_bytes().replace(b"\0", b" ").decode().strip()
+        except OSError:
+            continue
+        if cwd.startswith(work) or (batch_pid is not None and cmd.endswith(server)):
+            found.append(int(p.name))
     return found
 
 

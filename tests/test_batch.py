@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import REPO, skip_or_fail, wait_until
+from conftest import REPO, runs_of, skip_or_fail, wait_until
 
 from sumo_mobility.model import response
 from sumo_mobility.model.presets import get as preset
@@ -24,25 +24,6 @@ from sumo_mobility.studies import batch
 
 SC = REPO / "scenarios"
 BIN = Path(sys.executable).parent
-
-
-def runs_of(out: Path, batch_pid: int | None = None) -> list[int]:
-    """The pids of the batch's run processes working under ``out`` (a run's process, forked
-    or spawned, works in its folder under ``out/.work``) and, given the batch's pid, of its
-    fork server."""
-    found, work = [], str(out / ".work") + os.sep
-    server = f"sumo_mobility.studies.forkserver {batch_pid}"
-    for p in Path("/proc").iterdir():
-        if not p.name.isdigit():
-            continue
-        try:
-            cwd = os.readlink(p / "cwd") + os.sep
-            cmd = (p / "cmdline").read_bytes().replace(b"\0", b" ").decode().strip()
-        except OSError:
-            continue
-        if cwd.startswith(work) or (batch_pid is not None and cmd.endswith(server)):
-            found.append(int(p.name))
-    return found
 
 
 def write_sweep(path: Path, body: str, base: Path = SC / "paper_track.toml") -> Path:

@@ -13,31 +13,13 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import REPO, require_unshare_root, wait_until
+from conftest import REPO, require_unshare_root, runs_of, wait_until
 
 from sumo_mobility import cli
 from sumo_mobility.studies import batch
 
 pytestmark = pytest.mark.faults
 
-
-def runs_of(out: Path, batch_pid: int | None = None) -> list[int]:
-    """The pids of the batch's run processes working under ``out`` (a run's process, forked
-    or spawned, works in its folder under ``out/.work``) and, given the batch's pid, of its
-    fork server."""
-    found, work = [], str(out / ".work") + os.sep
-    server = f"sumo_mobility.studies.forkserver {batch_pid}"
-    for p in Path("/proc").iterdir():
-        if not p.name.isdigit():
-            continue
-        try:
-            cwd = os.readlink(p / "cwd") + os.sep
-            cmd = (p / "cmdline").read_bytes().replace(b"\0", b" ").decode().strip()
-        except OSError:
-            continue
-        if cwd.startswith(work) or (batch_pid is not None and cmd.endswith(server)):
-            found.append(int(p.name))
-    return found
 
 #: what a run produced (timing and provenance columns aside)
 RESULT_COLUMNS = ["run_id", "corridor", "count", "mean_s", "p85_s", "departed", "arrived",

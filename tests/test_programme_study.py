@@ -57,6 +57,17 @@ def _rows(path: Path) -> list:
         return list(csv.DictReader(f))
 
 
+def _assert_refused(study: Path, tmp_path: Path, capsys, words) -> None:
+    """The study is refused in one line (exit 2) naming it and ``words``, before any run."""
+    code = cli.main(["programme", str(study), "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1, err
+    assert str(study) in err
+    for w in words:
+        assert w in err, (w, err)
+    assert not (tmp_path / "out").exists()  # refused before any run
+
+
 @pytest.fixture(scope="module")
 def done(tmp_path_factory):
     d = tmp_path_factory.mktemp("programme")
@@ -177,13 +188,7 @@ def test_bad_input_is_one_line_naming_file_entry_value(tmp_path, capsys, change,
     if "sections =" in change:
         text = text.replace(f'sections_from = "{SCEN / "prioritize_urban_corridor.toml"}"\n', "")
     study = _write(tmp_path, text)
-    code = cli.main(["programme", str(study), "--out", str(tmp_path / "out")])
-    err = capsys.readouterr().err.strip()
-    assert code == 2 and len(err.splitlines()) == 1, err
-    assert str(study) in err
-    for w in words:
-        assert w in err, (w, err)
-    assert not (tmp_path / "out").exists()  # refused before any run
+    _assert_refused(study, tmp_path, capsys, words)
 
 
 def test_default_rate_is_the_flexible_fit(tmp_path):
@@ -243,13 +248,7 @@ def test_bad_windows_strategies_and_targets_fail_before_any_run(tmp_path, capsys
     if words == ["'block 4'"]:  # the control: these read
         ps.load(study)
         return
-    code = cli.main(["programme", str(study), "--out", str(tmp_path / "out")])
-    err = capsys.readouterr().err.strip()
-    assert code == 2 and len(err.splitlines()) == 1, err
-    assert str(study) in err
-    for w in words:
-        assert w in err, (w, err)
-    assert not (tmp_path / "out").exists()  # refused before any run
+    _assert_refused(study, tmp_path, capsys, words)
 
 
 def test_a_section_with_no_strategies_is_refused(tmp_path):

@@ -16,8 +16,14 @@ def read_table(path, what: str, fix: str) -> pd.DataFrame:
     path = Path(path)
     if not path.is_file():
         raise NetworkError(f"{path}: {what} not found")
+    return read_csv_checked(path, what, fix, dtype={"edge_id": str, "osm_way_id": str})
+
+
+def read_csv_checked(path, what: str, fix: str, **kw):
+    """``pd.read_csv(path, **kw)`` (UTF-8); an empty, non-UTF-8 or ragged file is one
+    ``NetworkError`` naming the file, ``what`` it is and ``fix``."""
     try:
-        return pd.read_csv(path, dtype={"edge_id": str, "osm_way_id": str}, encoding="utf-8")
+        return pd.read_csv(path, encoding="utf-8", **kw)
     except pd.errors.EmptyDataError:
         raise NetworkError(f"{path}: the {what} is empty; {fix}") from None
     except UnicodeDecodeError as exc:

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from .edges import IRI_MAX_M_PER_KM, NetworkError
+from .iri import read_csv_checked
 from .survey import checked_iri
 
 #: 1 in/mi in m/km: 0.0254 m per 1.609344 km (both exact by definition)
@@ -126,17 +127,7 @@ def _to_m_per_km(raw: pd.Series, unit: str, where_row) -> np.ndarray:
 
 def _csv(path: Path, **kw):
     """``pd.read_csv`` with its errors as one line naming the file."""
-    try:
-        return pd.read_csv(path, encoding="utf-8", **kw)
-    except pd.errors.EmptyDataError:
-        raise NetworkError(f"{path}: the survey CSV is empty; {SURVEY_FORMATS}") from None
-    except UnicodeDecodeError as exc:
-        raise NetworkError(f"{path}: the survey CSV is not UTF-8 text (byte {exc.start}); "
-                           f"save it as UTF-8 CSV") from None
-    except pd.errors.ParserError as exc:
-        said = " ".join(str(exc).split()).replace("Error tokenizing data. C error: ", "")
-        raise NetworkError(f"{path}: the survey CSV is not well-formed ({said}); every row "
-                           f"needs the header's fields, no more") from None
+    return read_csv_checked(path, "survey CSV", SURVEY_FORMATS, **kw)
 
 
 def _chunks(reader, path: Path):
