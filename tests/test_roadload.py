@@ -230,3 +230,45 @@ def test_physical_params_round_trip_their_flat_names():
     assert set(PhysicalParams().flat()) >= {"mass_kg", "cda_m2", "crr", "power_W", "a_per_s"}
     with pytest.raises(ValueError, match="unknown physical-mode parameter"):
         CAR.with_values(mass=1.0)
+
+
+@pytest.mark.parametrize("gathered", [False, True], ids=["one model", "per vehicle"])
+def test_a_steps_energy_from_per_edge_terms_is_the_road_loads_bit_for_bit(gathered):
+    """The controller works each edge's road load out once (``load_terms``) and books every
+    step from it (``step_energy_J``): the same force, energy and roughness part, bit for
+    bit, as the road load and its roughness part evaluated per vehicle, and so for the
+    speed a driver keeps (``speed_terms``, ``speed_factor_of``)."""
+    arrays = rl.RoadArrays.of([vehicle_classes.road_defaults(c) for c in VEHICLE_CLASSES])
+    rng = np.random.default_rng(11)
+    n, n_edges = 4000, 300
+    model = rng.integers(0, len(VEHICLE_CLASSES), n) if gathered else np.zeros(n, int)
+    p = arrays.take(model)
+    iri_e, grade_e = rng.uniform(0, 12, n_edges), rng.uniform(-0.08, 0.08, n_edges)
+    edge = rng.integers(0, n_edges, n)
+    v0, v1 = rng.uniform(0, 30, n), rng.uniform(0, 30, n)
+    v1[::9] = 0.0
+    dx = np.where(rng.random(n) < 0.1, 0.0, 0.5 * (v0 + v1))
+    iri, grade = iri_e[edge], grade_e[edge]
+
+    force, work, rough = rl.tractive_energy_J(p, v0, v1, dx, iri, grade, REF)
+    np.testing.assert_array_equal(force, rl.step_force_N(p, v0, v1, dx, iri, grade, REF))
+    np.testing.assert_array_equal(work, np.maximum(force, 0.0) * dx)
+    vm = 0.5 * (v0 + v1)
+    np.testing.assert_array_equal(
+        rough, np.where(force > 0, rl.roughness_load_N(p, vm, iri, grade, REF) * dx, 0.0))
+    # the terms per edge and model, then gathered per vehicle, as the controller does
+    per_model = [rl.load_terms(arrays.take(np.full(n_edges, m)), iri_e, grade_e, REF)
+                 for m in range(len(VEHICLE_CLASSES))]
+    terms = tuple(np.array([t[k] for t in per_model])[model, edge] for k in range(3))
+    for a, b in zip(rl.step_energy_J(p, terms, v0, v1, dx), (force, work, rough)):
+        np.testing.assert_array_equal(a, b)
+
+    rise = np.maximum(iri - REF, 0.0)
+    field = np.maximum(1.0 - p.speed_drop_per_iri * rise, 0.0)
+    expected = np.where(rise > 0, np.minimum(field, rl.vrough_m_s(p, iri)
+                                             / np.maximum(v1, 1e-12)), 1.0)
+    np.testing.assert_array_equal(rl.desired_speed_factor(p, iri, v1, REF), expected)
+    speed = [rl.speed_terms(arrays.take(np.full(n_edges, m)), iri_e, REF)
+             for m in range(len(VEHICLE_CLASSES))]
+    gathered_terms = tuple(np.array([t[k] for t in speed])[model, edge] for k in range(3))
+    np.testing.assert_array_equal(rl.speed_factor_of(gathered_terms, v1), expected)

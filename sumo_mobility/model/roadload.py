@@ -190,11 +190,22 @@ def desired_speed_factor(p, iri, v_base_m_s, iri_ref: float):
     plain minimum: VROUGH binds only on very rough roads and so is not counted twice.
     At or below the reference IRI the factor is exactly 1.
     """
+    return speed_factor_of(speed_terms(p, iri, iri_ref), v_base_m_s)
+
+
+def speed_terms(p, iri, iri_ref: float):
+    """(rougher than the reference, the field rule's factor, VROUGH [m/s]) of a road: what
+    :func:`desired_speed_factor` needs of it, worked out once per edge and model by a run."""
     rough = np.maximum(np.asarray(iri, float) - iri_ref, 0.0)
     field = np.maximum(1.0 - p.speed_drop_per_iri * rough, 0.0)
+    return rough > 0, field, vrough_m_s(p, iri)
+
+
+def speed_factor_of(terms, v_base_m_s):
+    """:func:`desired_speed_factor` on a road of :func:`speed_terms` ``terms``."""
+    rougher, field, vrough = terms
     v = np.maximum(np.asarray(v_base_m_s, float), _TINY)
-    cap = vrough_m_s(p, iri) / v
-    return np.where(rough > 0, np.minimum(field, cap), 1.0)
+    return np.where(rougher, np.minimum(field, vrough / v), 1.0)
 
 
 def top_speed_m_s(p, iri, grade, iri_ref: float, iterations: int = 30):
@@ -224,17 +235,42 @@ def step_force_N(p, v0, v1, dx_m, iri, grade, iri_ref: float):
     return inertia + road_load_N(p, 0.5 * (v0 + v1), iri, grade, iri_ref)
 
 
-def tractive_energy_J(p, v0, v1, dx_m, iri, grade, iri_ref: float):
-    """(force [N], wheel energy [J], of which roughness [J]) of a step from v0 to v1.
+def load_terms(p, iri, grade, iri_ref: float):
+    """(A [N], B [N·s²/m²], K [N]) of a road: R(v) = A + B·v², and roughness's part of it
+    m·g·cos θ·max(IRI − IRI_ref, 0)·(crr_per_iri + crr_v2_per_iri·v²) = K·(…).
+
+    They depend on the road and the vehicle alone, so a run works them out once per edge
+    and model; :func:`step_energy_J` then needs no square root or grade term per step.
+    """
+    a, b = load_coefficients(p, iri, grade, iri_ref)
+    cos, _ = _grade_terms(grade)
+    rough = np.maximum(np.asarray(iri, float) - iri_ref, 0.0)
+    return a, b, p.mass_kg * G_M_S2 * cos * rough
+
+
+def step_energy_J(p, terms, v0, v1, dx_m):
+    """(force [N], wheel energy [J], of which roughness [J]) of a step from v0 to v1 over
+    ``dx_m`` on a road of :func:`load_terms` ``terms``: the force of :func:`step_force_N`,
+    the same arithmetic in the same order (so the same values, bit for bit).
 
     Energy counts only where the force is positive: braking returns nothing to the tank.
     """
-    dx = np.asarray(dx_m, float)
-    force = step_force_N(p, v0, v1, dx, iri, grade, iri_ref)
+    a, b, k = terms
+    v0, v1, dx = (np.asarray(x, float) for x in (v0, v1, dx_m))
+    safe = np.where(dx > _TINY, dx, 1.0)
+    inertia = np.where(dx > _TINY, p.mass_kg * (v1 * v1 - v0 * v0) / (2.0 * safe), 0.0)
+    vm = 0.5 * (v0 + v1)
+    force = inertia + (a + b * vm * vm)
     work = np.maximum(force, 0.0) * dx
-    vm = 0.5 * (np.asarray(v0, float) + np.asarray(v1, float))
-    rough = np.where(force > 0, roughness_load_N(p, vm, iri, grade, iri_ref) * dx, 0.0)
+    rough = np.where(force > 0,
+                     k * (p.crr_per_iri + p.crr_v2_per_iri_s2_m2 * vm * vm) * dx, 0.0)
     return force, work, rough
+
+
+def tractive_energy_J(p, v0, v1, dx_m, iri, grade, iri_ref: float):
+    """(force [N], wheel energy [J], of which roughness [J]) of a step from v0 to v1
+    (:func:`step_energy_J` on the road's :func:`load_terms`)."""
+    return step_energy_J(p, load_terms(p, iri, grade, iri_ref), v0, v1, dx_m)
 
 
 def fuel_l(p, wheel_energy_J):
@@ -251,6 +287,6 @@ def steady_speed_m_s(p, force_N, iri, grade, iri_ref: float):
 
 __all__ = ["G_M_S2", "RoadArrays", "RoadLoadParams", "rolling_coefficient", "load_coefficients",
            "road_load_N", "roughness_load_N", "traction_limit_N", "quadratic_step", "speed_step",
-           "vrough_m_s", "desired_speed_factor", "top_speed_m_s", "step_force_N",
-           "tractive_energy_J",
+           "vrough_m_s", "desired_speed_factor", "speed_terms", "speed_factor_of",
+           "top_speed_m_s", "step_force_N", "load_terms", "step_energy_J", "tractive_energy_J",
            "fuel_l", "steady_speed_m_s"]

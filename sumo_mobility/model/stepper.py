@@ -118,7 +118,9 @@ def step(bank: DiscreteBank, z: np.ndarray, row: np.ndarray, pedal_N: np.ndarray
     row : each vehicle's flat bank row (:meth:`DiscreteBank.index`)
     pedal_N : the pedal force each vehicle holds over the step [N]
     """
-    return np.einsum("nij,nj->ni", bank.phi[row], z) + bank.gamma[row] * pedal_N[:, None]
+    # np.take gathers the same rows as bank.phi[row], in fewer passes over memory
+    return (np.einsum("nij,nj->ni", np.take(bank.phi, row, axis=0), z)
+            + np.take(bank.gamma, row, axis=0) * pedal_N[:, None])
 
 
 def correct_speed(z: np.ndarray, rows, speed_m_s, accel_m_s2) -> None:

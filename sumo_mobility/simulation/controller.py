@@ -26,6 +26,7 @@ physics say so).
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import fields
 
 import numpy as np
@@ -61,6 +62,11 @@ SPEED_FACTOR_TOLERANCE = 1e-9
 #: A vehicle departing further than this into its lane did not start at the corridor's
 #: very start: its traversal is flagged ``departed_inside`` [m].
 INSIDE_TOLERANCE_M = 1e-6
+#: the fleet's columns a departure fills, in the order ``Controller._depart_one`` gives them
+DEPARTURE_COLUMNS = ("mode", "model", "pedal", "pedal_const", "v_prev", "entry_odo", "end_odo",
+                     "v_max", "speed_factor", "route_index", "edge", "sampled", "corridors")
+#: distinct routes whose edge indices are kept for the next vehicle on them
+ROUTE_CACHE_SIZE = 20_000
 #: the driver-pedal mode's pedal levels are every newton from 0 to pedal.max_N [N]
 DRIVER_PEDAL_STEP_N = 1.0
 
@@ -72,6 +78,11 @@ def sumo_call(lib, domain: str, name: str):
     about a fifth of the call), else the API's function (TraCI, for sumo-gui)."""
     raw = getattr(getattr(lib, "_libsumo", None), f"{domain}_{name}", None)
     return raw if callable(raw) else getattr(getattr(lib, domain), name)
+
+
+def _drain(calls) -> None:
+    """Make every call of an iterator of calls (``map``), at C speed."""
+    deque(calls, maxlen=0)
 
 
 class _OneRoad:
@@ -121,6 +132,7 @@ class Controller:
                        for k in ("distance_m", "time_s", "wheel_J", "roughness_J", "fuel_l")}
         self._energy_flat = {k: a.reshape(-1) for k, a in self.energy.items()}  # views
         self.driven_by = dict.fromkeys(MODE_NAMES, 0)  # departures by who drives them
+        self.running_by_mode = [0, 0, 0]  # the fleet's vehicles by who drives them
         self.record = False  # keep this step's commands for the observers
         self.sent: list[tuple[str, str, float]] = []  # (kind, vehicle, value) this step
         self.ballistic = False
@@ -132,6 +144,13 @@ class Controller:
         self._get_route_index = sumo_call(lib, "vehicle", "getRouteIndex")
         self._get_lane_position = sumo_call(lib, "vehicle", "getLanePosition")
         self._get_lane_id = sumo_call(lib, "vehicle", "getLaneID")
+        # and those of each departure
+        self._departing = tuple(sumo_call(lib, "vehicle", name) for name in (
+            "getTypeID", "getRoute", "getRouteIndex", "getLanePosition", "getSpeed",
+            "getLaneID", "getSpeedFactor"))
+        self._set_speed_mode = sumo_call(lib, "vehicle", "setSpeedMode")
+        self._set_speed_factor = sumo_call(lib, "vehicle", "setSpeedFactor")
+        self._route_rows: dict[tuple, np.ndarray] = {}  # a route's edges → their indices
 
     def declared_models(self) -> list:
         """The models the scenario names (physical ones as their class defaults)."""
@@ -227,6 +246,13 @@ class Controller:
             self.phys_top = np.array([rl.top_speed_m_s(_OneRoad(self.road, m), net.iri,
                                                        net.grade, ref)
                                       for m in range(len(self.phys_models))])
+            # and so do its road load, (A, B, K), and what its roughness does to the speed
+            # the driver chooses, per model and edge
+            one_each = [_OneRoad(self.road, m) for m in range(len(self.phys_models))]
+            self.phys_terms = tuple(np.array(t) for t in zip(*(
+                rl.load_terms(p, net.iri, net.grade, ref) for p in one_each)))
+            self.phys_speed_terms = tuple(np.array(t) for t in zip(*(
+                rl.speed_terms(p, net.iri, ref) for p in one_each)))
             self.phys_class = np.array([VEHICLE_CLASSES.index(p.road.vehicle_class)
                                         for p in self.phys_models])
             self.phys_gain = np.array([p.chain_static_gain for p in self.phys_models])
@@ -285,41 +311,35 @@ class Controller:
     def departures(self, ids, t_state: float) -> None:
         """Departed vehicles join the fleet, each with its type, route and lane position."""
         n = len(ids)
+        if not n:
+            return
         z = np.zeros((n, N_STATES))
-        cols = {k: np.zeros(n) for k in ("mode", "model", "pedal", "pedal_const", "v_prev",
-                                         "entry_odo", "end_odo", "v_max", "speed_factor",
-                                         "route_index", "edge", "sampled", "corridors")}
-        for i, vid in enumerate(ids):
-            self._depart_one(i, vid, t_state, z, cols)
+        # each vehicle's values as a row, then each column made an array at once
+        cols = dict(zip(DEPARTURE_COLUMNS, zip(*[self._depart_one(i, vid, t_state, z)
+                                                 for i, vid in enumerate(ids)])))
+        z[:, SPEED] = cols["v_prev"]
         self.fleet.append(list(ids), z=z, v_sent=np.full(n, np.nan), odo=np.zeros(n),
                           polling=np.zeros(n, bool), ft=np.zeros(n), sf_sent=np.full(n, np.nan),
                           sf_edge=np.full(n, -1), **cols)
 
-    def _depart_one(self, i: int, vid: str, t_state: float, z: np.ndarray, cols: dict) -> None:
-        net, V = self.net, self.lib.vehicle
-        vtype = V.getTypeID(vid)
+    def _depart_one(self, i: int, vid: str, t_state: float, z: np.ndarray) -> tuple:
+        """A departed vehicle's values of :data:`DEPARTURE_COLUMNS` (its chain's steady
+        state written into row ``i`` of ``z``, where it enters moving)."""
+        net = self.net
+        type_id, get_route, route_index, lane_position, get_speed, lane_id, speed_factor = \
+            self._departing
+        vtype = type_id(vid)
         mode, model, pedal, vmax, vclass = self.vehicle_type(vtype)
-        route = V.getRoute(vid)
-        try:
-            ridx = np.fromiter(map(net.index.__getitem__, route), np.int64, len(route))
-        except KeyError as exc:
-            raise SimulationError(f"vehicle {vid!r}: route edge {exc} not in the network") \
-                from None
-        ri = V.getRouteIndex(vid)
-        pos = V.getLanePosition(vid)
-        speed = V.getSpeed(vid)
+        route = get_route(vid)
+        ridx = self._route_edges(vid, route)
+        ri = route_index(vid)
+        pos = lane_position(vid)
+        speed = get_speed(vid)
         self.routes[vid] = ridx
         self.types[vid] = vtype
-        lane_len = net.lane_length.get(V.getLaneID(vid), net.length[ridx[ri]])
-        cols["mode"][i], cols["model"][i] = mode, model
+        lane_len = net.lane_length.get(lane_id(vid), net.length[ridx[ri]])
         self.driven_by[MODE_NAMES[mode]] += 1
-        cols["pedal_const"][i], cols["v_max"][i] = pedal, vmax
-        cols["pedal"][i] = pedal if mode == PAPER else np.nan
-        cols["v_prev"][i] = speed
-        cols["route_index"][i], cols["edge"][i] = ri, ridx[ri]
-        cols["entry_odo"][i], cols["end_odo"][i] = -pos, lane_len - pos
-        cols["speed_factor"][i] = V.getSpeedFactor(vid)
-        z[i, SPEED] = speed
+        self.running_by_mode[mode] += 1
         if mode == PAPER and speed > 0:  # entering moving, the engine is already loaded
             steady = self._steady.get((model, pedal))
             if steady is None:
@@ -329,11 +349,28 @@ class Controller:
         mine = self._corridors_of(vid, route, ri, pos, t_state, vtype,
                                   pedal if mode == PAPER else None, vclass)
         self.route_corridors[vid] = mine
-        cols["corridors"][i] = bool(mine)
-        if self.logger is not None:
-            cols["sampled"][i] = self.logger.wants_series(vid)
         if mode == PAPER:
-            V.setSpeedMode(vid, SPEED_MODE)
+            self._set_speed_mode(vid, SPEED_MODE)
+        sampled = self.logger is not None and self.logger.wants_series(vid)
+        return (mode, model, pedal if mode == PAPER else np.nan, pedal, speed, -pos,
+                lane_len - pos, vmax, speed_factor(vid), ri, ridx[ri], sampled, bool(mine))
+
+    def _route_edges(self, vid: str, route: tuple) -> np.ndarray:
+        """The edge indices of a route (SUMO's edge ids), shared by the vehicles that
+        drive the same one (a flow's); read-only."""
+        ridx = self._route_rows.get(route)
+        if ridx is None:
+            try:
+                ridx = np.fromiter(map(self.net.index.__getitem__, route), np.int64,
+                                   len(route))
+            except KeyError as exc:
+                raise SimulationError(f"vehicle {vid!r}: route edge {exc} not in the "
+                                      f"network") from None
+            ridx.flags.writeable = False
+            if len(self._route_rows) >= ROUTE_CACHE_SIZE:  # rerouted runs: stay bounded
+                self._route_rows.clear()
+            self._route_rows[route] = ridx
+        return ridx
 
     def _corridors_of(self, vid, route, ri, pos, t_state, vtype, paper_pedal, vclass) -> list:
         """(corridor, first and last route index) of each corridor the route runs; one it
@@ -356,11 +393,10 @@ class Controller:
 
     def arrivals(self, ids, t0: float) -> None:
         """Arrived vehicles leave the fleet; a corridor they left the network on is exited."""
-        gone = set(ids)
         f = self.fleet
-        rows = f.rows_of(gone)
-        mask = np.ones(len(f), bool)
-        mask[rows] = False
+        rows = np.sort(f.rows_of(ids))
+        for mode, n in enumerate(np.bincount(f.mode[rows], minlength=3).tolist()):
+            self.running_by_mode[mode] -= n
         for i in rows[f.corridors[rows]].tolist():  # only a corridor's vehicle has exits
             self._exit_on_arrival(i, t0)
         if self.logger is not None:
@@ -368,12 +404,12 @@ class Controller:
                 self.logger.flush_series(f.ids[i])
         routes, route_corridors, types, trav = (self.routes, self.route_corridors, self.types,
                                                 self.trav)
-        for vid in gone:
+        for vid in ids:
             routes.pop(vid, None)
             types.pop(vid, None)
             if route_corridors.pop(vid, None):  # no corridor, no traversal to abandon
                 trav.abandon(vid)
-        self.fleet.keep(mask)
+        f.drop(rows)
 
     def _exit_on_arrival(self, i: int, t0: float) -> None:
         """It left the network during the step: at the end of a corridor's last edge if that
@@ -409,7 +445,10 @@ class Controller:
         """Move each vehicle past the end of its edge onto its next one (``getRouteIndex``
         only for those), dating corridor entries and exits within the step."""
         f = self.fleet
-        crossed = np.flatnonzero(~f.polling & (f.odo >= f.end_odo))
+        # the vehicles polling are exactly those past their edge's end: a vehicle starts
+        # polling there and stops only when its next edge (and end) is known
+        poll = np.flatnonzero(f.odo >= f.end_odo)
+        crossed = poll[~f.polling[poll]]
         if crossed.size:
             for i in crossed[f.corridors[crossed]].tolist():  # a corridor's last edge left
                 vid = f.ids[i]
@@ -418,10 +457,8 @@ class Controller:
                         self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i],
                                                               f.odo[i]), f.end_odo[i])
             f.polling[crossed] = True
-        poll = np.flatnonzero(f.polling)
         if poll.size:
-            ids = f.ids
-            r1 = np.fromiter(map(self._get_route_index, [ids[i] for i in poll.tolist()]),
+            r1 = np.fromiter(map(self._get_route_index, map(f.ids.__getitem__, poll.tolist())),
                              np.int64, poll.size)
             advanced = (r1 != f.route_index[poll]) & (r1 >= 0)
             if advanced.any():
@@ -432,15 +469,18 @@ class Controller:
         """The fronts of vehicles ``rows`` moved onto route edges ``r1`` during the step
         ending now: their new edge, where they entered it and where they leave it."""
         f, net = self.fleet, self.net
-        ids = [f.ids[i] for i in rows.tolist()]
+        ids = list(map(f.ids.__getitem__, rows.tolist()))
         n = len(ids)
         pos = np.fromiter(map(self._get_lane_position, ids), float, n)
-        lanes = list(map(self._get_lane_id, ids))
         routes = self.routes
-        edge = np.fromiter(map(lambda v, r: routes[v][r], ids, r1.tolist()), np.int64, n)
-        # the lane's length, or the edge's where the lane isn't a known one
-        lane_len = np.fromiter(map(net.lane_length.get, lanes, net.length[edge].tolist()),
-                               float, n)
+        edge = np.fromiter(map(np.ndarray.item, map(routes.__getitem__, ids), r1.tolist()),
+                           np.int64, n)
+        lane_len = net.lane_length_of_edge[edge]
+        uneven = np.flatnonzero(np.isnan(lane_len))
+        if uneven.size:  # lanes of different lengths: the one it is on (getLaneID)
+            lane_len[uneven] = np.fromiter(
+                map(net.lane_length.get, map(self._get_lane_id, [ids[k] for k in uneven]),
+                    net.length[edge[uneven]].tolist()), float, uneven.size)
         odo = f.odo[rows]
         entry = odo - pos
         r0 = f.route_index[rows]
@@ -486,16 +526,20 @@ class Controller:
         speeds : SUMO's speed of each vehicle after the step just done [m/s]
         moved : the distance each moved in it [m] (0 for vehicles that just departed)
         """
-        mode = self.fleet.mode
+        count = self.running_by_mode
         sent = 0
-        paper = mode == PAPER
-        if paper.any():
-            sent += self.paper_stage(slice(None) if paper.all() else np.flatnonzero(paper),
-                                     speeds)
-        physical = np.flatnonzero(mode == PHYSICAL)
-        if physical.size:
-            sent += self.physical_stage(physical, speeds, moved)
+        if count[PAPER]:
+            sent += self.paper_stage(self._rows_of_mode(PAPER), speeds)
+        if count[PHYSICAL]:
+            sent += self.physical_stage(self._rows_of_mode(PHYSICAL), speeds, moved)
         return sent
+
+    def _rows_of_mode(self, mode: int):
+        """The fleet's rows of vehicles ``mode`` drives: all of them (a slice, so that
+        each column is read as a view, not gathered), or their indices."""
+        count = self.running_by_mode
+        return slice(None) if count[mode] == len(self.fleet) else \
+            np.flatnonzero(self.fleet.mode == mode)
 
     def paper_stage(self, rows, speeds: np.ndarray) -> int:
         """The paper's readings: pedal → exact model step → the speed that drives its distance."""
@@ -557,9 +601,8 @@ class Controller:
         which = send if isinstance(rows, slice) else rows[send]  # rows: an index or all
         value = cmd[send]
         ids = f.ids
-        who, what = [ids[i] for i in which.tolist()], value.tolist()
-        for _ in map(self._set_speed, who, what):
-            pass
+        who, what = list(map(ids.__getitem__, which.tolist())), value.tolist()
+        _drain(map(self._set_speed, who, what))
         f.v_sent[which] = value
         if self.record:
             self.sent += [("speed", v, c) for v, c in zip(who, what)]
@@ -575,22 +618,25 @@ class Controller:
         """
         f = self.fleet
         model, edge = f.model[rows], f.edge[rows]
+        one = len(self.phys_models) == 1
         # one physical model (the usual case): its parameters as scalars, broadcast
-        road = self._one_road if len(self.phys_models) == 1 else self.road.take(model)
-        iri, grade = self.iri_under(edge), self.net.grade[edge]
-        force = self.book_energy(rows, model, edge, road, speeds, moved, iri, grade)
+        road = self._one_road if one else self.road.take(model)
+        force = self.book_energy(rows, model, edge, road, speeds, moved, one)
         f.ft[rows] = force
-        f.pedal[rows] = np.clip(force / self.phys_gain[model], 0.0, self.s.pedal_max_N)
-        return self.send_speed_factors(rows, road, edge, iri, grade)
+        gain = self.phys_gain[0] if one else self.phys_gain[model]
+        f.pedal[rows] = np.clip(force / gain, 0.0, self.s.pedal_max_N)
+        return self.send_speed_factors(rows, edge)
 
-    def book_energy(self, rows, model, edge, road, speeds, moved, iri, grade) -> np.ndarray:
+    def book_energy(self, rows, model, edge, road, speeds, moved, one: bool) -> np.ndarray:
         """The road load of the step SUMO made, booked per edge and class; the mean
         tractive force of the step [N]."""
-        f, ref = self.fleet, self.s.iri_reference_m_per_km
+        f = self.fleet
         v0, v1, dx = f.v_prev[rows], speeds[rows], moved[rows]
-        force, work, rough = rl.tractive_energy_J(road, v0, v1, dx, iri, grade, ref)
+        terms = tuple(t[0][edge] if one else t[model, edge] for t in self.phys_terms)
+        force, work, rough = rl.step_energy_J(road, terms, v0, v1, dx)
         # by the flat index of (edge, class): np.add.at's fast path, in the same order
-        key = edge * len(VEHICLE_CLASSES) + self.phys_class[model]
+        key = edge * len(VEHICLE_CLASSES) + (self.phys_class[0] if one
+                                             else self.phys_class[model])
         acc = self._energy_flat
         np.add.at(acc["distance_m"], key, dx)
         np.add.at(acc["time_s"], key, self.s.step_length_s)  # queued ones too
@@ -599,7 +645,7 @@ class Controller:
         np.add.at(acc["fuel_l"], key, rl.fuel_l(road, work))
         return force
 
-    def send_speed_factors(self, rows, road, edge, iri, grade) -> int:
+    def send_speed_factors(self, rows, edge) -> int:
         """Send each vehicle entering an edge the speed factor of that edge's roughness.
 
         The speed SUMO would choose there, min(vType maxSpeed, limit × speedFactor), is
@@ -608,27 +654,27 @@ class Controller:
         binds (a good road, a grade the engine takes) the vehicle's own factor stays.
         """
         f = self.fleet
-        new = f.sf_edge[rows] != edge
-        if not new.any():
+        new = np.flatnonzero(f.sf_edge[rows] != edge)
+        if not new.size:
             return 0
-        r, e = rows[new], edge[new]
+        r, e = (new if isinstance(rows, slice) else rows[new]), edge[new]
         lane = self.net.speed[e]
         sf0 = f.speed_factor[r]
         v_base = np.minimum(f.v_max[r], lane * sf0)
-        mine = road.take(new)
-        ref = self.s.iri_reference_m_per_km
-        v_des = v_base * rl.desired_speed_factor(mine, iri[new], v_base, ref)
-        v_des = np.minimum(v_des, self.phys_top[f.model[r], e])  # rl.top_speed_m_s per edge
+        m = f.model[r]
+        terms = tuple(t[m, e] for t in self.phys_speed_terms)
+        v_des = v_base * rl.speed_factor_of(terms, v_base)  # rl.desired_speed_factor
+        v_des = np.minimum(v_des, self.phys_top[m, e])  # rl.top_speed_m_s per edge
         sf = np.where(v_des < v_base, v_des / lane, sf0)
         f.sf_edge[r] = e
         now = np.where(np.isnan(f.sf_sent[r]), sf0, f.sf_sent[r])
         send = np.flatnonzero(np.abs(sf - now) > SPEED_FACTOR_TOLERANCE)
-        set_factor, ids = self.lib.vehicle.setSpeedFactor, f.ids
-        for k in send:
-            set_factor(ids[r[k]], sf[k])
-        f.sf_sent[r[send]] = sf[send]
+        ids, which, value = f.ids, r[send], sf[send]
+        who, what = list(map(ids.__getitem__, which.tolist())), value.tolist()
+        _drain(map(self._set_speed_factor, who, what))
+        f.sf_sent[which] = value
         if self.record:
-            self.sent += [("speed_factor", ids[r[k]], float(sf[k])) for k in send]
+            self.sent += [("speed_factor", v, c) for v, c in zip(who, what)]
         return send.size
 
     def energy_table(self) -> pd.DataFrame:

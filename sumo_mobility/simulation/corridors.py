@@ -92,9 +92,10 @@ class TraversalLog:
     def abandon(self, vid: str, reason: str = "arrival") -> None:
         """A vehicle that left (arrived, teleported) with a corridor half done: not a
         traversal, but counted as cut short for ``reason``."""
-        for key in [k for k in self.open if k[0] == vid]:
-            self.cut[reason][key[1]] += 1
-            del self.open[key]
+        # by key, not a scan of every open traversal (a city's corridors hold thousands)
+        for ci in range(len(self.corridors)):
+            if self.open.pop((vid, ci), None) is not None:
+                self.cut[reason][ci] += 1
 
     def close(self) -> None:
         """The run ended: traversals still open were cut short by its end."""

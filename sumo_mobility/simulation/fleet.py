@@ -139,30 +139,35 @@ class Fleet:
     def rows_of(self, ids) -> np.ndarray:
         """Row of each id (ids not in the fleet are skipped)."""
         serial_of = self._serial_of
-        wanted = np.fromiter((serial_of[v] for v in ids if v in serial_of), np.int64)
-        return np.searchsorted(self.__dict__[_SERIAL], wanted)
+        wanted = [serial_of[v] for v in ids if v in serial_of]
+        return np.searchsorted(self.__dict__[_SERIAL], np.array(wanted, np.int64))
 
     def keep(self, mask: np.ndarray) -> None:
-        mask = np.asarray(mask, bool)
-        keep = np.flatnonzero(mask)
-        m, n = keep.size, self._n
-        if m == n:
+        """Keep the rows where ``mask`` is true (in their order)."""
+        self.drop(np.flatnonzero(~np.asarray(mask, bool)))
+
+    def drop(self, gone: np.ndarray) -> None:
+        """Drop rows ``gone`` (sorted, distinct); the others keep their order."""
+        gone = np.asarray(gone, np.int64)
+        if not gone.size:
             return
+        n = self._n
+        m = n - gone.size
         ids, serial_of = self.ids, self._serial_of
-        if n - m < 64:  # a step's arrivals: delete them from the list, last first
-            for i in np.flatnonzero(~mask)[::-1].tolist():
+        if gone.size < 64:  # a step's arrivals: delete them from the list, last first
+            for i in gone[::-1].tolist():
                 del serial_of[ids[i]]
                 del ids[i]
         else:
+            mask = np.ones(n, bool)
+            mask[gone] = False
             for vid in compress(ids, ~mask):
                 del serial_of[vid]
             ids[:] = compress(ids, mask)
-        gone = np.flatnonzero(~mask)
         if gone.size <= 16:  # a step's few arrivals: the runs between them slide down
             starts = (gone + 1).tolist()
-            ends = gone[1:].tolist() + [n]
-            at = int(gone[0])
-            for a, b in zip(starts, ends):
+            at = starts[0] - 1
+            for a, b in zip(starts, gone[1:].tolist() + [n]):
                 if b > a:
                     for key, blk in self._blocks.items():
                         if key == "z":
@@ -171,6 +176,7 @@ class Fleet:
                             blk[:, at:at + b - a] = blk[:, a:b]
                     at += b - a
         else:
+            keep = np.delete(np.arange(n), gone)
             for key, blk in self._blocks.items():
                 if key == "z":
                     blk[:m] = blk[keep]

@@ -27,7 +27,7 @@ from .. import network
 from ..scenario import Scenario, provenance
 from . import corridors as corr
 from . import net_arrays, outputs, sumo_command, trips
-from .controller import Controller
+from .controller import Controller, sumo_call
 from .errors import SimulationError
 from .fleet import PAPER, Fleet
 from .paths import portable_command
@@ -177,6 +177,10 @@ class Session:
             raise SimulationError(f"SUMO could not start {self.s.name!r}{where}: "
                                   f"{said or exc}; command: {' '.join(self.cmd)}") from exc
         self.started = True
+        # what every step asks of SUMO, bound once (libsumo's own bindings: a step's fixed cost)
+        self._each_step = tuple(sumo_call(lib, "simulation", name) for name in (
+            "getTime", "getArrivedIDList", "getCollidingVehiclesNumber",
+            "getStartingTeleportIDList", "getDepartedIDList"))
         self.ctl.ballistic = lib.simulation.getOption("step-method.ballistic") == "true"
         self._record_options()
         known = set(lib.vehicletype.getIDList())
@@ -255,15 +259,15 @@ class Session:
     def _step(self) -> float:
         lib, s, ctl, st = self.lib, self.s, self.ctl, self.stats
         ctl.record, ctl.sent = bool(self.observers), []
-        sim = lib.simulation
+        get_time, get_arrived, get_colliding, get_teleporting, get_departed = self._each_step
         try:
             lib.simulationStep()
             st.steps += 1
-            t_state = sim.getTime() - s.step_length_s  # the state shown: the step just done
-            arrived = sim.getArrivedIDList()
-            st.collisions += sim.getCollidingVehiclesNumber()
-            teleported = sim.getStartingTeleportIDList()
-            departed = sim.getDepartedIDList()
+            t_state = get_time() - s.step_length_s  # the state shown: the step just done
+            arrived = get_arrived()
+            st.collisions += get_colliding()
+            teleported = get_teleporting()
+            departed = get_departed()
             st.commands_sent += ctl.step(t_state, arrived, teleported, departed)
             st.arrived += len(arrived)
             st.teleports += len(teleported)
@@ -276,7 +280,7 @@ class Session:
         except SimulationError:
             raise
         except Exception as exc:
-            raise SimulationError(f"SUMO failed in {s.name!r} at t={sim.getTime():g} s: "
+            raise SimulationError(f"SUMO failed in {s.name!r} at t={get_time():g} s: "
                                   f"{exc}") from exc
 
     def _log(self, t_state: float) -> None:
