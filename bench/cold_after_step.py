@@ -1,0 +1,85 @@
+"""How much slower is Python's work just after SUMO's step than the same work repeated?
+
+A diagnostic for issue 15, with no target.  Inside the controller's run, small numpy calls
+take many times what they take in a loop (``Fleet.rows_of`` on a step's arrivals: tens of µs
+against about 2).  This script steps a saved bench grid with libsumo and, after each
+``simulationStep``, times each probe twice in a row: the first run finds the caches as SUMO's
+step left them, the second finds them warm.  The difference is the price of touching code and
+data again after SUMO, which any controller pays once per distinct thing it touches per step.
+
+Needs the grids that ``controller_overhead.py --state-dir DIR`` saves.
+
+Run: python bench/cold_after_step.py --state-dir /tmp/ctrl_bench_states [--size 1000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import controller_overhead as co  # noqa: E402  (the grids, sizes and scenario of that bench)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--state-dir", type=Path, required=True)
+    ap.add_argument("--size", type=int, default=1000, choices=sorted(co.SIZES))
+    ap.add_argument("--steps", type=int, default=200)
+    a = ap.parse_args(argv)
+    import numpy as np
+
+    from sumo_mobility import simulation
+    cfg = a.state_dir / f"g{a.size}"
+    session = simulation.Session(co._scenario(cfg, "physical", cfg / "state.xml.gz", 3000),
+                                 None, write=False)
+    session.start()
+    session.adopt_running()
+    fleet, lib = session.ctl.fleet, session.lib
+    small = np.arange(10.0)
+    probes = {
+        "np.add on 10 numbers": lambda: np.add(small, 1.0),
+        "Fleet.rows_of of one running vehicle": lambda: fleet.rows_of(fleet.ids[:1]),
+        "sum(range(1000)) (pure Python)": lambda: sum(range(1000)),
+    }
+    cold = {k: [] for k in probes}
+    warm = {k: [] for k in probes}
+    pc = time.perf_counter
+    real_step = lib.simulationStep
+
+    class ProbedStep:  # session.lib: SUMO's step, then the probes, then the controller's step
+        def __getattr__(self, name):
+            return getattr(lib, name)
+
+        def simulationStep(self, *args):
+            real_step(*args)
+            for name, probe in probes.items():
+                t0 = pc()
+                probe()
+                t1 = pc()
+                probe()
+                t2 = pc()
+                cold[name].append(t1 - t0)
+                warm[name].append(t2 - t1)
+
+    session.lib = ProbedStep()
+    for _ in range(a.steps):
+        session.step()
+    session.lib = lib
+    session.close()
+    print(f"{a.size}-vehicle grid, {a.steps} steps; µs, median [min–max], each probe run "
+          f"twice straight after a SUMO step:")
+    for name in probes:
+        c = [x * 1e6 for x in cold[name]]
+        w = [x * 1e6 for x in warm[name]]
+        print(f"  {name:40s} first {statistics.median(c):7.2f} [{min(c):.2f}–{max(c):.2f}]"
+              f"   again {statistics.median(w):6.2f} [{min(w):.2f}–{max(w):.2f}]"
+              f"   ratio {statistics.median(c) / statistics.median(w):5.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
