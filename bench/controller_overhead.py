@@ -2,6 +2,7 @@
 
 Run: python bench/controller_overhead.py                  (about 1,000, 5,000 and 20,000 vehicles)
      python bench/controller_overhead.py --sizes 1000 --repeats 5
+     python bench/controller_overhead.py --compare /path/to/other/checkout   (before/after)
 
 Each size is a generated signalised grid, warmed up once by plain stepping and saved with
 SUMO's ``saveState``; every measurement then runs in a fresh process of its own (libsumo is
@@ -345,10 +346,10 @@ def _more_flows(d: Path, vph: float, n_flows: int, end_s: float, seed: int = 1) 
         f.write("</routes>\n")
 
 
-def measure(args: list[str]) -> dict:
+def measure(args: list[str], script: Path | str = __file__) -> dict:
     env = {k: v for k, v in os.environ.items() if k != "LIBSUMO_AS_TRACI"}
     load0 = os.getloadavg()[0]
-    out = subprocess.run([sys.executable, __file__, "--child", *args],
+    out = subprocess.run([sys.executable, str(script), "--child", *args],
                          capture_output=True, text=True, env=env)
     if out.returncode != 0:
         raise RuntimeError(f"{' '.join(args)}: {out.stderr[-3000:]}")
@@ -363,6 +364,19 @@ def med(xs) -> float:
 
 def spread(xs, fmt="{:.3f}") -> str:
     return f"[{fmt.format(min(xs))}–{fmt.format(max(xs))}]"
+
+
+def report_before(preset: str, ours: list, before: list, plain: list) -> None:
+    """(b) with the other checkout's controller, from the same interleaved repeats."""
+    ratio = [b["step_s"] / p["step_s"] for b, p in zip(before, plain)]
+    step = [b["stages_us"]["step"] for b in before]
+    in_run = [b["step_s"] / b["running"] * 1e6 - b["stages_us"]["sumo_step"] for b in before]
+    now = [o["step_s"] / o["running"] * 1e6 - o["stages_us"]["sumo_step"] for o in ours]
+    change = [n / b for n, b in zip(now, in_run)]
+    print(f"    before (--compare), {preset}: b/a {med(ratio):.3f} {spread(ratio)}; "
+          f"Controller.step {med(step):.3f} us per vehicle {spread(step)}; ours around it "
+          f"in the run {med(in_run):.3f} {spread(in_run)}; now/before, paired by repeat, "
+          f"{med(change):.3f} {spread(change)}")
 
 
 def report_size(size: int, runs: dict, targets: list) -> None:
@@ -415,6 +429,8 @@ def report_size(size: int, runs: dict, targets: list) -> None:
         sess = [x - o["stages_us"]["step"] for x, o in zip(in_run, ours)]
         print(f"      {'Session.step around the controller':50s} {med(sess):7.3f} {spread(sess)}")
         print(f"      {'Controller.step':50s} {med(stage['step']):7.3f} {spread(stage['step'])}")
+        if runs.get(f"before_{preset}"):
+            report_before(preset, ours, runs[f"before_{preset}"], plain)
         sumo_in = [o["stages_us"]["sumo_step"] for o in ours]
         sumo_plain = [p["step_s"] / p["running"] * 1e6 for p in plain]
         print(f"    in the same run: SUMO's own step {med(sumo_in):.3f} us per vehicle "
@@ -446,6 +462,8 @@ def main(argv=None) -> int:
     ap.add_argument("--state-dir", type=Path, help="keep the grids and their warmed-up states "
                     "here, and reuse them when there (the code compared doesn't change them)")
     ap.add_argument("--raw", type=Path, help="write every child's figures here (JSON)")
+    ap.add_argument("--compare", type=Path, help="also time (b) with this other checkout's "
+                    "controller (its own bench's child), interleaved with the rest")
     ap.add_argument("--child", nargs="+", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:
@@ -462,7 +480,7 @@ def main(argv=None) -> int:
     from gridgen import make_grid
     t_start = time.monotonic()
     print(f"libsumo {libsumo.getVersion()[1]}, {os.cpu_count()} cores, load average at start "
-          f"{os.getloadavg()[0]:.2f}")
+          f"{os.getloadavg()[0]:.2f}" + (f"; before: {args.compare}" if args.compare else ""))
     targets: list = []
     loads: list = []
     raw: dict = {}
@@ -478,11 +496,16 @@ def main(argv=None) -> int:
             modes = [("plain", "paper"), *(("ours", p) for p in PRESETS)]
             if not args.no_traci:
                 modes += [("traci", p) for p in PRESETS]
+            if args.compare is not None:
+                modes += [("before", p) for p in PRESETS]
             runs = defaultdict(list)
             for rep in range(args.repeats):  # interleaved, the order rotating
                 for mode, preset in modes[rep % len(modes):] + modes[:rep % len(modes)]:
                     if mode == "traci":
                         r = measure(["traci", preset, str(size), str(d)])
+                    elif mode == "before":
+                        r = measure(["ours", preset, str(size), str(d)],
+                                    args.compare / "bench" / "controller_overhead.py")
                     else:
                         r = measure([mode, preset, str(size), str(d)])
                     loads.append(r["load"])

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import REPO
 
 from sumo_mobility import simulation
 from sumo_mobility.simulation import controller as ctl_mod
@@ -84,14 +85,7 @@ def test_a_vehicle_leaves_its_edge_at_the_end_of_the_lane_it_entered_on(tmp_path
             session.step()
     finally:
         session.close()
-    assert np.isnan(session.net.lane_length_of_edge[session.net.index["ab"]])
-    assert session.net.lane_length_of_edge[session.net.index["bc"]] == lanes_of(s.net, "bc_0")
     assert min(checked.values()) >= 5, checked
-
-
-def lanes_of(net_path, lane_id: str) -> float:
-    from sumo_mobility import network
-    return network.load_net(net_path).getLane(lane_id).getLength()
 
 
 def test_vehicles_on_one_route_share_its_edge_indices(tmp_path, monkeypatch):
@@ -111,3 +105,116 @@ def test_vehicles_on_one_route_share_its_edge_indices(tmp_path, monkeypatch):
         assert len(ctl._route_rows) <= 2
     with pytest.raises(simulation.SimulationError, match=r"'v9'.*'zz'.*not in the network"):
         ctl._route_edges("v9", ("ab", "zz"))
+
+
+def _grid(end_s: float, *sumo_args: str):
+    from sumo_mobility import scenario
+    from sumo_mobility.scenario import with_changes
+    s = scenario.load(REPO / "scenarios" / "synthetic_grid.toml", [])
+    return with_changes(s, end_s=end_s, sumo_args=tuple(s.sumo_args) + sumo_args)
+
+
+def _run_checking_edges(s, act=None) -> dict:
+    """Run ``s``; after every step, each vehicle on a normal edge (past none's end) must be
+    on the edge the controller tracks.  ``act(t, session)`` may change routes between steps
+    as a user's TraCI code would.  Returns counts of what was checked and seen."""
+    session = simulation.Session(s, None, write=False)
+    seen = {"checked": 0, "routes_changed": 0}
+    first_route: dict = {}
+
+    def observe(t, fleet, commands):
+        V = session.lib.vehicle
+        names = session.net.edges["edge_id"].to_numpy()
+        for i, vid in enumerate(fleet.ids):
+            route = V.getRoute(vid)
+            if first_route.setdefault(vid, route) != route:
+                first_route[vid] = route
+                seen["routes_changed"] += 1
+            road = V.getRoadID(vid)
+            if not road.startswith(":") and not fleet.polling[i]:
+                assert names[fleet.edge[i]] == road, (t, vid)
+                seen["checked"] += 1
+        if act is not None:
+            act(t, session)
+
+    session.add_observer(observe)
+    session.start()
+    try:
+        while not session.done():
+            session.step()
+    finally:
+        session.close()
+    seen["session"] = session
+    return seen
+
+
+def test_vehicles_sumos_rerouting_device_reroutes_are_tracked_on_their_new_routes():
+    """SUMO's rerouting device replaces routes mid-run (and reuses their ids): each vehicle
+    is still tracked on the edge SUMO has it on, and the run doesn't fail."""
+    seen = _run_checking_edges(_grid(400.0, "--device.rerouting.probability", "1",
+                                     "--device.rerouting.period", "20",
+                                     "--device.rerouting.adaptation-steps", "10"))
+    assert seen["routes_changed"] >= 20, seen
+    assert seen["checked"] > 10_000
+
+
+def test_routes_a_user_replaces_over_traci_are_followed():
+    """``changeTarget`` (the route keeps the edges driven) and ``setRoute`` (the route starts
+    again at the current edge, its index back to 0), between steps, mid-edge."""
+    done = {"target": 0, "route": 0}
+
+    def act(t, session):
+        if not 150.0 <= t < 170.0:
+            return
+        V, sim = session.lib.vehicle, session.lib.simulation
+        edges = list(session.net.edges["edge_id"])
+        for k, vid in enumerate(session.ctl.fleet.ids[:40]):
+            road = V.getRoadID(vid)
+            if road.startswith(":"):
+                continue
+            target = edges[(k * 37 + int(t)) % len(edges)]
+            path = sim.findRoute(road, target).edges
+            if len(path) < 3 or V.getRoute(vid)[-1] == target:
+                continue
+            if k % 2:
+                V.changeTarget(vid, target)
+                done["target"] += 1
+            else:
+                V.setRoute(vid, path)
+                done["route"] += 1
+
+    seen = _run_checking_edges(_grid(400.0), act)
+    assert min(done.values()) >= 10, done
+    assert seen["routes_changed"] >= 20, seen
+
+
+def test_a_corridor_left_on_a_new_route_is_cut_short_and_one_kept_is_timed():
+    """A vehicle under way along a corridor whose new route leaves it is counted as cut
+    (by an arrival: it left before the corridor's end) and has no travel time; one whose
+    new route goes on along it is timed as before."""
+    from sumo_mobility import scenario
+    from sumo_mobility.scenario import with_changes
+    s = with_changes(scenario.load(REPO / "scenarios" / "urban_corridor.toml", []),
+                     end_s=900.0)
+    names = [c.name for c in s.corridors]
+    ci = names.index("main_eastbound")
+    moved = {"leave": [], "stay": []}
+
+    def act(t, session):
+        if t != 300.0:
+            return
+        V, trav = session.lib.vehicle, session.ctl.trav
+        for vid in session.ctl.fleet.ids:
+            if V.getRoadID(vid) == "E1" and trav.is_open(vid, ci):
+                group = "leave" if len(moved["leave"]) <= len(moved["stay"]) else "stay"
+                V.changeTarget(vid, "N3out" if group == "leave" else "Eout")
+                moved[group].append(vid)
+
+    seen = _run_checking_edges(s, act)
+    assert min(len(g) for g in moved.values()) >= 2, moved
+    session = seen["session"]
+    tt = session.trav.travel_times()
+    timed = set(tt.loc[tt["corridor"] == "main_eastbound", "vehicle_id"])
+    assert not timed & set(moved["leave"])
+    assert set(moved["stay"]) <= timed
+    assert session.trav.cut["arrival"][ci] >= len(moved["leave"])

@@ -458,29 +458,84 @@ class Controller:
                                                               f.odo[i]), f.end_odo[i])
             f.polling[crossed] = True
         if poll.size:
-            r1 = np.fromiter(map(self._get_route_index, map(f.ids.__getitem__, poll.tolist())),
-                             np.int64, poll.size)
-            advanced = (r1 != f.route_index[poll]) & (r1 >= 0)
-            if advanced.any():
-                self._routes_advanced(poll[advanced], r1[advanced], t0, odo0)
+            ids = list(map(f.ids.__getitem__, poll.tolist()))
+            r1 = np.fromiter(map(self._get_route_index, ids), np.int64, poll.size)
+            on = np.flatnonzero((r1 != f.route_index[poll]) & (r1 >= 0))
+            if on.size:
+                ids = [ids[k] for k in on.tolist()]
+                lanes = list(map(self._get_lane_id, ids))
+                keep = self._follow_replaced_routes(poll[on], r1[on], ids, lanes)
+                if keep is not None:
+                    on, ids, lanes = on[keep], [ids[k] for k in keep], [lanes[k] for k in keep]
+                if on.size:
+                    self._routes_advanced(poll[on], r1[on], ids, lanes, t0, odo0)
 
-    def _routes_advanced(self, rows: np.ndarray, r1: np.ndarray, t0: float,
-                         odo0: np.ndarray) -> None:
-        """The fronts of vehicles ``rows`` moved onto route edges ``r1`` during the step
-        ending now: their new edge, where they entered it and where they leave it."""
+    def _follow_replaced_routes(self, rows: np.ndarray, r1: np.ndarray, ids: list,
+                                lanes: list) -> list | None:
+        """Vehicles ``rows`` whose route index changed to ``r1``: where the lane SUMO has them
+        on isn't on the route the controller knows at ``r1``, SUMO replaced the route (a
+        rerouting device, TraCI's ``changeTarget`` or ``setRoute``; its id can't tell, SUMO
+        reuses them).  Those take their new route.  Returns the positions in ``rows`` of the
+        vehicles that moved onto a next edge, or None if every one did."""
+        routes, lane_edge = self.routes, self.net.lane_edge
+        stale = [k for k, (vid, lane, r) in enumerate(zip(ids, lanes, r1.tolist()))
+                 if r >= len(routes[vid]) or lane_edge.get(lane) != routes[vid].item(r)]
+        if not stale:
+            return None
+        f = self.fleet
+        for k in stale:
+            self._take_new_route(int(rows[k]), ids[k], int(r1[k]))
+        return np.flatnonzero(r1 != f.route_index[rows]).tolist()
+
+    def _take_new_route(self, i: int, vid: str, r1: int) -> None:
+        """Vehicle row ``i`` drives a replaced route now, at route index ``r1``: its edge
+        indices, its last edge's index in the new route, and its corridors on it.  A
+        corridor under way stays under way if the new route goes on along it; else it is
+        cut short (counted as cut by an arrival: the corridor was left before its end)."""
+        f = self.fleet
+        route = self._departing[1](vid)
+        ridx = self._route_edges(vid, route)
+        r_old = int(f.route_index[i])
+        # a replaced route keeps the edges driven (changeTarget) or starts at the current
+        # one (setRoute): the last edge known is the last match at or before r1
+        match = np.flatnonzero(ridx[:r1 + 1] == f.edge[i])
+        r0 = int(match[-1]) if match.size else max(r1 - 1, 0)
+        self.routes[vid] = ridx
+        f.route_index[i] = r0
+        mine, trav = {}, self.trav
+        for ci, c in enumerate(self.corridors):
+            k0 = corr.find_in_route(route, c.edges)
+            if k0 is not None and k0 > r0:  # still ahead on the new route
+                mine[ci] = (ci, k0, k0 + len(c.edges) - 1)
+        for ci, k0, _k1 in self.route_corridors.get(vid, ()):
+            if not trav.is_open(vid, ci):
+                continue
+            j, c = r_old - k0, self.corridors[ci]  # how far into the corridor it is
+            rest = c.edges[j:]
+            if tuple(route[r0:r0 + len(rest)]) == rest:
+                mine[ci] = (ci, r0 - j, r0 - j + len(c.edges) - 1)
+            else:
+                trav.cut_short(vid, ci, "arrival")
+        old = {ci for ci, _k0, _k1 in self.route_corridors.get(vid, ())}
+        for ci in mine.keys() - old:
+            trav.route_runs(ci)
+        self.route_corridors[vid] = sorted(mine.values())
+        f.corridors[i] = bool(mine)
+
+    def _routes_advanced(self, rows: np.ndarray, r1: np.ndarray, ids: list, lanes: list,
+                         t0: float, odo0: np.ndarray) -> None:
+        """The fronts of vehicles ``rows`` (``ids``, on ``lanes``) moved onto route edges
+        ``r1`` during the step ending now: their new edge, where they entered it and where
+        they leave it."""
         f, net = self.fleet, self.net
-        ids = list(map(f.ids.__getitem__, rows.tolist()))
         n = len(ids)
         pos = np.fromiter(map(self._get_lane_position, ids), float, n)
         routes = self.routes
         edge = np.fromiter(map(np.ndarray.item, map(routes.__getitem__, ids), r1.tolist()),
                            np.int64, n)
-        lane_len = net.lane_length_of_edge[edge]
-        uneven = np.flatnonzero(np.isnan(lane_len))
-        if uneven.size:  # lanes of different lengths: the one it is on (getLaneID)
-            lane_len[uneven] = np.fromiter(
-                map(net.lane_length.get, map(self._get_lane_id, [ids[k] for k in uneven]),
-                    net.length[edge[uneven]].tolist()), float, uneven.size)
+        # the lane's length (an edge's lanes may differ), or the edge's for a lane unknown
+        lane_len = np.fromiter(map(net.lane_length.get, lanes, net.length[edge].tolist()),
+                               float, n)
         odo = f.odo[rows]
         entry = odo - pos
         r0 = f.route_index[rows]

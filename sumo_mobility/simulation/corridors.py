@@ -89,6 +89,15 @@ class TraversalLog:
         if self.on_exit is not None:
             self.on_exit(c.name, t, tt)
 
+    def is_open(self, vid: str, ci: int) -> bool:
+        """Whether vehicle ``vid`` is under way along corridor ``ci``."""
+        return (vid, ci) in self.open
+
+    def cut_short(self, vid: str, ci: int, reason: str) -> None:
+        """Vehicle ``vid`` left corridor ``ci`` before its end (its route was replaced)."""
+        if self.open.pop((vid, ci), None) is not None:
+            self.cut[reason][ci] += 1
+
     def abandon(self, vid: str, reason: str = "arrival") -> None:
         """A vehicle that left (arrived, teleported) with a corridor half done: not a
         traversal, but counted as cut short for ``reason``."""

@@ -29,8 +29,7 @@ class NetArrays:
     iri_level: np.ndarray  #: per edge, its index in the bank's IRI levels
     grade: np.ndarray  #: per edge, its mean grade (rise over length) [-]
     lane_length: dict[str, float]  #: lane id → length [m]
-    #: per edge, the length its lanes share [m] (NaN where they differ: see lane_length)
-    lane_length_of_edge: np.ndarray
+    lane_edge: dict[str, int]  #: lane id → its edge's index
     sumonet: object = None  #: the sumolib network (geometry for routing and logging)
 
 
@@ -41,15 +40,12 @@ def prepare(s: Scenario, net_path: Path) -> tuple[NetArrays, pd.Series]:
     iri = scenario_iri(s, edges, net_path)
     lanes = {lane.getID(): lane.getLength() for e in net.getEdges() for lane in e.getLanes()}
     index = {e: i for i, e in enumerate(edges["edge_id"])}
-    shared = np.full(len(edges), np.nan)
-    for e in net.getEdges():
-        lengths = {lane.getLength() for lane in e.getLanes()}
-        if len(lengths) == 1 and e.getID() in index:
-            shared[index[e.getID()]] = lengths.pop()
+    lane_edge = {lane.getID(): index[e.getID()] for e in net.getEdges() if e.getID() in index
+                 for lane in e.getLanes()}
     return NetArrays(edges, index,
                      edges["length_m"].to_numpy(float), edges["speed_m_s"].to_numpy(float),
                      iri.loc[edges["edge_id"]].to_numpy(float), np.zeros(len(edges), int),
-                     edges["grade"].to_numpy(float), lanes, shared, net), iri
+                     edges["grade"].to_numpy(float), lanes, lane_edge, net), iri
 
 
 def scenario_iri(s: Scenario, edges: pd.DataFrame, net_path: Path) -> pd.Series:
