@@ -462,30 +462,45 @@ class Controller:
             r1 = np.fromiter(map(self._get_route_index, ids), np.int64, poll.size)
             on = np.flatnonzero((r1 != f.route_index[poll]) & (r1 >= 0))
             if on.size:
-                ids = [ids[k] for k in on.tolist()]
+                rows, r1, ids = poll[on], r1[on], [ids[k] for k in on.tolist()]
                 lanes = list(map(self._get_lane_id, ids))
-                keep = self._follow_replaced_routes(poll[on], r1[on], ids, lanes)
-                if keep is not None:
-                    on, ids, lanes = on[keep], [ids[k] for k in keep], [lanes[k] for k in keep]
-                if on.size:
-                    self._routes_advanced(poll[on], r1[on], ids, lanes, t0, odo0)
+                edge = self._edges_at(ids, r1.tolist())
+                lane_edge = self.net.lane_edge
+                # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
+                stale = [k for k, (lane, e) in enumerate(zip(lanes, edge))
+                         if lane_edge.get(lane) != e]
+                if stale:
+                    rows, r1, ids, lanes, edge = self._follow_replaced_routes(
+                        rows, r1, ids, lanes, edge, stale)
+                if rows.size:
+                    self._routes_advanced(rows, r1, ids, lanes, np.array(edge, np.int64), t0,
+                                          odo0)
 
-    def _follow_replaced_routes(self, rows: np.ndarray, r1: np.ndarray, ids: list,
-                                lanes: list) -> list | None:
-        """Vehicles ``rows`` whose route index changed to ``r1``: where the lane SUMO has them
-        on isn't on the route the controller knows at ``r1``, SUMO replaced the route (a
-        rerouting device, TraCI's ``changeTarget`` or ``setRoute``; its id can't tell, SUMO
-        reuses them).  Those take their new route.  Returns the positions in ``rows`` of the
-        vehicles that moved onto a next edge, or None if every one did."""
-        routes, lane_edge = self.routes, self.net.lane_edge
-        stale = [k for k, (vid, lane, r) in enumerate(zip(ids, lanes, r1.tolist()))
-                 if r >= len(routes[vid]) or lane_edge.get(lane) != routes[vid].item(r)]
-        if not stale:
-            return None
+    def _edges_at(self, ids: list, r: list) -> list:
+        """The edge index of each vehicle's route at route index ``r`` (-1 past its end)."""
+        routes = self.routes
+        try:
+            return list(map(np.ndarray.item, map(routes.__getitem__, ids), r))
+        except IndexError:  # an index past the end of a route known: SUMO replaced it
+            return [routes[v].item(k) if k < len(routes[v]) else -1 for v, k in zip(ids, r)]
+
+    def _follow_replaced_routes(self, rows, r1, ids, lanes, edge, stale) -> tuple:
+        """Vehicles ``rows`` (``ids``, on ``lanes``), whose route index changed to ``r1``,
+        where ``edge``, the edge at ``r1`` on the route known, isn't the lane's at
+        positions ``stale``: SUMO replaced their routes (a rerouting device, TraCI's
+        ``changeTarget`` or ``setRoute``; route ids can't tell, SUMO reuses them).  Those
+        take their new route; returns (rows, r1, ids, lanes, edge) of the vehicles that
+        moved onto a next edge (a replaced route can renumber the current one)."""
         f = self.fleet
         for k in stale:
             self._take_new_route(int(rows[k]), ids[k], int(r1[k]))
-        return np.flatnonzero(r1 != f.route_index[rows]).tolist()
+            edge[k] = self._edges_at([ids[k]], [int(r1[k])])[0]
+        moved = np.flatnonzero((r1 != f.route_index[rows]) & (np.array(edge) >= 0))
+        if moved.size == rows.size:
+            return rows, r1, ids, lanes, edge
+        keep = moved.tolist()
+        return (rows[moved], r1[moved], [ids[k] for k in keep], [lanes[k] for k in keep],
+                [edge[k] for k in keep])
 
     def _take_new_route(self, i: int, vid: str, r1: int) -> None:
         """Vehicle row ``i`` drives a replaced route now, at route index ``r1``: its edge
@@ -523,16 +538,13 @@ class Controller:
         f.corridors[i] = bool(mine)
 
     def _routes_advanced(self, rows: np.ndarray, r1: np.ndarray, ids: list, lanes: list,
-                         t0: float, odo0: np.ndarray) -> None:
+                         edge: np.ndarray, t0: float, odo0: np.ndarray) -> None:
         """The fronts of vehicles ``rows`` (``ids``, on ``lanes``) moved onto route edges
-        ``r1`` during the step ending now: their new edge, where they entered it and where
-        they leave it."""
+        ``r1`` (edge indices ``edge``) during the step ending now: where they entered their
+        new edge and where they leave it."""
         f, net = self.fleet, self.net
         n = len(ids)
         pos = np.fromiter(map(self._get_lane_position, ids), float, n)
-        routes = self.routes
-        edge = np.fromiter(map(np.ndarray.item, map(routes.__getitem__, ids), r1.tolist()),
-                           np.int64, n)
         # the lane's length (an edge's lanes may differ), or the edge's for a lane unknown
         lane_len = np.fromiter(map(net.lane_length.get, lanes, net.length[edge].tolist()),
                                float, n)
