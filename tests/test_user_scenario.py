@@ -201,3 +201,35 @@ def test_the_recorded_command_is_relative_to_the_run_folder_from_a_relative_out(
     cmd = json.loads((tmp_path / "rel" / "run_stats.json").read_text())["sumo_command"]
     assert cmd[cmd.index("--log") + 1] == "sumo_log.txt"
     assert cmd[cmd.index("--tripinfo-output") + 1] == "trips_of_mine.xml"
+
+
+COLOGNE = REPO.parent / "shared" / "data" / "resco_cologne3"
+REROUTING = ("--device.rerouting.probability", "0.5", "--device.rerouting.period", "60")
+
+
+def _trips(path) -> dict:
+    return {t.get("id"): (t.get("duration"), t.get("routeLength"), t.get("rerouteNo"))
+            for t in ET.parse(path).getroot().iter("tripinfo")}
+
+
+def test_a_scenarios_own_probabilistic_devices_go_to_the_vehicles_plain_sumo_gives_them(
+        tmp_path):
+    """With ``output.trips`` every vehicle gets SUMO's emissions device (the trips' fuel),
+    deterministically: drawn by probability, it shifted SUMO's equipment random numbers,
+    and the user's own rerouting device (probability 0.5) went to other vehicles.  Now the
+    physical mode at the reference IRI drives every trip of the real Cologne scenario as
+    plain ``sumo -c`` does, reroutes included."""
+    ref = tmp_path / "plain_trips.xml"
+    subprocess.run([SUMO, "-c", str(COLOGNE / "cologne3.sumocfg"), "--seed", "42", *REROUTING,
+                    "--tripinfo-output", str(ref)], check=True, capture_output=True,
+                   timeout=600)
+    toml = tmp_path / "cologne.toml"
+    toml.write_text(f'name = "cologne"\n[sumo]\nconfig = "{COLOGNE / "cologne3.sumocfg"}"\n'
+                    f'seed = 42\nargs = {list(REROUTING)!r}\n[vehicle]\npreset = "physical"\n'
+                    '[output]\ntrips = true\n[iri]\nuniform_m_per_km = 1.0\n'
+                    '[rerun]\nmode = "off"\n')
+    simulation.run(scenario.load(toml), tmp_path / "ours")
+    plain, ours = _trips(ref), _trips(tmp_path / "ours" / "tripinfo.xml")
+    assert len(plain) > 2500
+    assert sum(1 for *_, n in plain.values() if n not in (None, "0")) > 50  # reroutes happen
+    assert {k: ours.get(k) for k in plain} == plain

@@ -58,9 +58,13 @@ def sumo_args(out_dir: Path, route_files, begin_s: float, end_s: float) -> tuple
     lines.append("</additional>")
     add = out_dir / "edge_fuel.add.xml"
     add.write_text("\n".join(lines) + "\n")
+    # every vehicle gets the emissions device (tripinfo's fuel), deterministically: drawn
+    # by probability, each draw would shift SUMO's device-equipment random numbers, and a
+    # scenario's own probabilistic devices (rerouting, say) would land on other vehicles
     return ["--tripinfo-output", str(out_dir / TRIPINFO),
             "--tripinfo-output.write-unfinished", "true",
-            "--device.emissions.probability", "1", "--emissions.volumetric-fuel", "true"], add
+            "--device.emissions.probability", "1", "--device.emissions.deterministic", "true",
+            "--emissions.volumetric-fuel", "true"], add
 
 
 def trips_by_type(out_dir: Path, waiting=()) -> pd.DataFrame:
