@@ -79,12 +79,7 @@ def test_a_vehicle_leaves_its_edge_at_the_end_of_the_lane_it_entered_on(tmp_path
             checked[lane if edge == "ab" else "other"] += 1
 
     session.add_observer(observe)
-    session.start()
-    try:
-        while not session.done():
-            session.step()
-    finally:
-        session.close()
+    session.run_to_end()
     assert min(checked.values()) >= 5, checked
 
 
@@ -138,12 +133,7 @@ def _run_checking_edges(s, act=None) -> dict:
             act(t, session)
 
     session.add_observer(observe)
-    session.start()
-    try:
-        while not session.done():
-            session.step()
-    finally:
-        session.close()
+    session.run_to_end()
     seen["session"] = session
     return seen
 
