@@ -328,24 +328,6 @@ def child_traci(preset: str, size: int, cfg_dir: Path) -> dict:
 
 
 # -- the parent -----------------------------------------------------------------------------
-def _more_flows(d: Path, vph: float, n_flows: int, end_s: float, seed: int = 1) -> None:
-    """gridgen's routes again, with ``n_flows`` random origin-destination flows."""
-    import random
-
-    import sumolib
-    edges = [e.getID() for e in sumolib.net.readNet(str(d / "grid.net.xml")).getEdges()
-             if not e.getID().startswith(":")]
-    rng = random.Random(seed)
-    with open(d / "grid.rou.xml", "w") as f:
-        f.write('<routes>\n  <vType id="car" maxSpeed="20"/>\n')
-        for i in range(n_flows):
-            a, b = rng.sample(edges, 2)
-            f.write(f'  <flow id="f{i}" type="car" begin="0" end="{end_s}" from="{a}" '
-                    f'to="{b}" vehsPerHour="{vph / n_flows:.3f}" departLane="best" '
-                    f'departSpeed="max"/>\n')
-        f.write("</routes>\n")
-
-
 def measure(args: list[str], script: Path | str = __file__) -> dict:
     env = {k: v for k, v in os.environ.items() if k != "LIBSUMO_AS_TRACI"}
     load0 = os.getloadavg()[0]
@@ -489,9 +471,9 @@ def main(argv=None) -> int:
             junctions, vph, flows, *_ = SIZES[size]
             d = (args.state_dir or Path(tmp)) / f"g{size}"
             if not (d / "state.xml.gz").is_file():
-                make_grid(d, junctions=junctions, vehicles_per_hour=vph, end_s=3000)
-                if flows is not None:  # more origins than gridgen's 60, to fill a large grid
-                    _more_flows(d, vph, flows, end_s=3000)
+                # more origins than gridgen's 60 where given, to fill a large grid
+                make_grid(d, junctions=junctions, vehicles_per_hour=vph, end_s=3000,
+                          n_flows=flows or 60)
                 measure(["warm", str(size), str(d)])
             modes = [("plain", "paper"), *(("ours", p) for p in PRESETS)]
             if not args.no_traci:

@@ -17,8 +17,10 @@ def netgenerate_binary() -> str:
 
 
 def make_grid(out_dir: Path, junctions: int, length_m: float = 200.0, lanes: int = 2,
-              vehicles_per_hour: float = 3600.0, end_s: float = 3600.0, seed: int = 1) -> Path:
-    """Write a grid network with traffic lights and random flows; return the .sumocfg."""
+              vehicles_per_hour: float = 3600.0, end_s: float = 3600.0, seed: int = 1,
+              n_flows: int = 60) -> Path:
+    """Write a grid network with traffic lights and ``n_flows`` random origin-destination
+    flows; return the .sumocfg."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     net = out_dir / "grid.net.xml"
@@ -29,7 +31,6 @@ def make_grid(out_dir: Path, junctions: int, length_m: float = 200.0, lanes: int
     edges = [e.getID() for e in sumolib.net.readNet(str(net)).getEdges()
              if not e.getID().startswith(":")]
     rng = random.Random(seed)
-    n_flows = 60
     with open(out_dir / "grid.rou.xml", "w") as f:
         f.write('<routes>\n  <vType id="car" maxSpeed="20"/>\n')
         for i in range(n_flows):
