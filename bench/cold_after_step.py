@@ -6,6 +6,9 @@ against about 2).  This script steps a saved bench grid with libsumo and, after 
 ``simulationStep``, times each probe twice in a row: the first run finds the caches as SUMO's
 step left them, the second finds them warm.  The difference is the price of touching code and
 data again after SUMO, which any controller pays once per distinct thing it touches per step.
+Sixteen numpy calls are timed on fleet-size arrays, then the same calls on other arrays: the
+second set finds the code warm (the first just ran it) and its data as cold, which splits
+the price into its code and its data parts.
 
 Needs the grids that ``controller_overhead.py --state-dir DIR`` saves.
 
@@ -24,6 +27,18 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import controller_overhead as co  # noqa: E402  (the grids, sizes and scenario of that bench)
 
 
+def _sixteen_calls(a, b, idx, table, acc):
+    """Sixteen distinct small numpy calls, of the kinds a controller's step makes."""
+    import numpy as np
+    x = a >= b
+    y = np.flatnonzero(x)
+    w = np.minimum(a * 2.0 + b, 3.0)
+    np.add.at(acc, idx, a)
+    return (table[idx], np.where(x, a, b), np.clip(a, 0.1, 0.9), (np.abs(a - b) > 0.5).any(),
+            np.concatenate([a, b]), np.take(table, idx), np.maximum(w, 0.0), np.isnan(b),
+            a[y], np.sqrt(b))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--state-dir", type=Path, required=True)
@@ -40,8 +55,14 @@ def main(argv=None) -> int:
     session.adopt_running()
     fleet, lib = session.ctl.fleet, session.lib
     small = np.arange(10.0)
+    n = len(fleet)
+    rng = np.random.default_rng(1)
+    arrays = [(rng.random(n), rng.random(n), rng.integers(0, 1000, n), rng.random(1000),
+               np.zeros(5000)) for _ in range(2)]
     probes = {
         "np.add on 10 numbers": lambda: np.add(small, 1.0),
+        "16 numpy calls on fleet-size arrays": lambda: _sixteen_calls(*arrays[0]),
+        "the same calls on other arrays": lambda: _sixteen_calls(*arrays[1]),
         "Fleet.rows_of of one running vehicle": lambda: fleet.rows_of(fleet.ids[:1]),
         "sum(range(1000)) (pure Python)": lambda: sum(range(1000)),
     }

@@ -68,10 +68,10 @@ STAGES = {
     "SUMO speeds (getSpeed, odometers)": ("sumo_speeds",),
     "arrivals and departures": ("arrivals", "departures"),
     "edge tracking (getRouteIndex past an edge's end)": ("track_edges",),
-    "pedal (sync with SUMO, driver)": ("sync_with_sumo", "pedal"),
-    "model step / energy booking": ("model_step", "book_energy"),
-    "commands (setSpeed / setSpeedFactor)": ("speed_command", "send_speeds",
-                                             "send_speed_factors"),
+    # compiled loops (simulation/step_kernels.py): the paper's sync, pedal, step and
+    # command; the physical mode's energy booking
+    "pedal, model step / energy booking": ("paper_model", "book_energy"),
+    "commands (setSpeed / setSpeedFactor)": ("send_speeds", "send_speed_factors"),
 }
 WRAPPED = [m for ms in STAGES.values() for m in ms] + ["step"]
 

@@ -14,7 +14,6 @@ import pytest
 from conftest import REPO
 
 from sumo_mobility import scenario, simulation
-from sumo_mobility.model import stepper
 from sumo_mobility.model.driver import driver_pedal
 from sumo_mobility.model.mobility import SPEED
 from sumo_mobility.scenario import with_changes
@@ -56,12 +55,19 @@ def observed():
             if snaps and snaps[-1]["t"] >= END_S - 2 * s.step_length_s:
                 break
         ctl = session.ctl
-        rows = np.flatnonzero(ctl.fleet.mode == PAPER)
-        z = ctl.fleet.z[rows].copy()
-        edge, model = ctl.fleet.edge[rows].copy(), ctl.fleet.model[rows].copy()
-        pedal, pidx = ctl.pedal(rows, z.copy(), edge, model)
-        stage = {"rows": rows, "z": z, "pedal": pedal, "pidx": pidx,
-                 "iri": ctl.iri_under(edge), "edge": edge, "model": model}
+        f = ctl.fleet
+        rows = np.flatnonzero(f.mode == PAPER)
+        before = {k: v.copy() for k, v in f.cols.items()}
+        stage = {"rows": rows, "before": before, "edge": before["edge"][rows],
+                 "iri": ctl.net.iri[before["edge"][rows]]}
+        # the paper stage once more on this state, as SUMO showed it and as if SUMO had held
+        # every vehicle to half its speed; the fleet is put back as it was after each
+        for case, speeds in (("sumo", before["v_prev"]), ("held", 0.5 * before["v_prev"])):
+            which, cmd = ctl.paper_model(rows, speeds.copy())
+            stage[case] = {"speeds": speeds, "which": which, "cmd": cmd, "z": f.z[rows].copy(),
+                           "pedal": f.pedal[rows].copy(), "ft": f.ft[rows].copy()}
+            for k, v in before.items():
+                setattr(f, k, v)
         yield session, snaps, stage
     finally:
         session.close()
@@ -94,66 +100,45 @@ def test_the_iri_under_each_vehicle_is_its_edges(observed):
     assert len(set(stage["iri"])) > 1  # the corridor's segments differ in condition
 
 
-def test_the_driver_pedal_is_the_model_layers_on_the_banks_levels(observed):
+@pytest.mark.parametrize("case", ["sumo", "held"])
+def test_the_paper_stage_is_the_model_layers_bit_for_bit(observed, case):
+    """On a real run's fleet: SUMO's speed where it held a vehicle (stepper.correct_speed),
+    the driver's pedal (driver.driver_pedal on the bank's levels), one exact step
+    (stepper.step), the speed command, composed with numpy, give the compiled stage's
+    values exactly; only changed commands are sent."""
+    from test_step_kernels import numpy_paper_stage
     session, _, stage = observed
     ctl, s = session.ctl, session.s
-    f = ctl.fleet
-    rows = stage["rows"]
-    v_des = np.minimum(f.v_max[rows], f.speed_factor[rows] * ctl.net.speed[stage["edge"]])
-    want = driver_pedal(v_des, stage["z"][:, SPEED], stage["iri"], ctl.ff[stage["model"]],
+    got, rows = stage[case], stage["rows"]
+    c = dict(stage["before"], speeds=got["speeds"], net_speed=ctl.net.speed)
+    z, pedal, engine, cmd, send = numpy_paper_stage(
+        c, rows, ctl.bank, ctl.ff, ctl.net.iri, ctl.net.iri_level, True, ctl.ballistic,
+        ctl.dt, s.driver_gain_N_per_m_s, s.pedal_max_N)
+    np.testing.assert_array_equal(got["z"], z)
+    np.testing.assert_array_equal(got["pedal"], pedal)
+    np.testing.assert_array_equal(got["ft"], ctl.ft_gain[c["model"][rows]] * engine)
+    np.testing.assert_array_equal(got["which"], rows[send])
+    np.testing.assert_array_equal(got["cmd"], cmd[send])
+    held = np.abs(got["speeds"][rows] - c["v_sent"][rows]) > ctl_mod.HELD_TOLERANCE_M_S
+    assert held.sum() > (5 if case == "held" else -1)
+    assert len(rows) > 10
+
+
+def test_the_driver_pedal_is_the_model_layers_on_the_banks_levels(observed):
+    """The pedal held is a level of the bank, within half a level of driver_pedal's."""
+    session, _, stage = observed
+    ctl, s = session.ctl, session.s
+    b, rows, edge = stage["before"], stage["rows"], stage["edge"]
+    v = b["v_prev"][rows]
+    z_speed = np.where(np.abs(v - b["v_sent"][rows]) > ctl_mod.HELD_TOLERANCE_M_S, v,
+                       b["z"][rows][:, SPEED])  # the model's speed after SUMO's hold
+    v_des = np.minimum(b["v_max"][rows], b["speed_factor"][rows] * ctl.net.speed[edge])
+    want = driver_pedal(v_des, z_speed, stage["iri"], ctl.ff[b["model"][rows]],
                         s.driver_gain_N_per_m_s, s.pedal_max_N)
-    got = stage["pedal"]
-    np.testing.assert_array_equal(got, ctl.bank.pedal_levels[stage["pidx"]])
+    got = stage["sumo"]["pedal"]
+    assert np.isin(got, ctl.bank.pedal_levels).all()
     assert np.all(np.abs(got - want) <= ctl_mod.DRIVER_PEDAL_STEP_N / 2 + 1e-9)
     assert np.all((got >= 0) & (got <= s.pedal_max_N))
-
-
-def test_the_model_step_is_the_steppers(observed):
-    session, _, stage = observed
-    ctl = session.ctl
-    bank = ctl.bank
-    lvl = ctl.net.iri_level[stage["edge"]]
-    got = ctl.model_step(stage["z"].copy(), stage["model"], lvl, stage["pidx"], stage["pedal"])
-    want = stepper.step(bank, stage["z"].copy(), bank.index(stage["model"], lvl, stage["pidx"]),
-                        stage["pedal"])
-    np.testing.assert_array_equal(got, want)
-
-
-def test_held_vehicles_take_sumos_speed(observed):
-    """Where SUMO drove slower than commanded, the model's speed becomes SUMO's (no wind-up),
-    through stepper.correct_speed."""
-    session, _, stage = observed
-    ctl = session.ctl
-    f = ctl.fleet
-    rows = stage["rows"]
-    v = f.v_prev[rows] * 0.5  # as if SUMO had held every vehicle to half its speed
-    z = stage["z"].copy()
-    held = np.abs(v - f.v_sent[rows]) > ctl_mod.HELD_TOLERANCE_M_S
-    assert held.sum() > 5
-    ctl.sync_with_sumo(rows, z, v)
-    np.testing.assert_array_equal(z[held, SPEED], v[held])
-    np.testing.assert_array_equal(z[~held], stage["z"][~held])
-    assert ctl_mod.correct_speed is stepper.correct_speed
-
-
-@pytest.mark.parametrize("ballistic", [False, True])
-def test_the_speed_command_reproduces_the_models_distance(observed, ballistic):
-    """SUMO's position update with the command covers the model's distance over the step."""
-    session, _, _ = observed
-    ctl = session.ctl
-    dt = ctl.dt
-    rng = np.random.default_rng(3)
-    v, dx = rng.uniform(0, 20, 50), rng.uniform(0, 25, 50)
-    before = ctl.ballistic
-    try:
-        ctl.ballistic = ballistic
-        cmd = ctl.speed_command(dx, v)
-    finally:
-        ctl.ballistic = before
-    covered = (0.5 * (v + cmd) if ballistic else cmd) * dt
-    ok = cmd > 0
-    np.testing.assert_allclose(covered[ok], dx[ok], rtol=1e-12)
-    assert np.all(cmd >= 0)
 
 
 def test_only_changed_commands_are_sent(observed):

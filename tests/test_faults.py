@@ -358,6 +358,27 @@ def test_a_run_killed_between_its_two_renames_is_recovered(tmp_path):
 
 
 @pytest.mark.sumo
+def test_a_run_again_leaves_only_its_own_files_and_the_users(tmp_path):
+    """A run into a folder an earlier run of ours wrote replaces that run's files: those it
+    doesn't write again (the .rrd of a run that logged Rerun) go, so that nothing in the
+    folder passes for this run's; a file of the user's, kept with --force, stays."""
+    scen = _long_scenario(tmp_path)
+    out = tmp_path / "out"
+    assert cli.main(["run", str(scen), "--out", str(out), "--no-progress",
+                     "--set", "sumo.end_s=200"]) == 0
+    assert (out / "long.rrd").is_file()
+    (out / "notes.txt").write_text("mine")
+    assert cli.main(["run", str(scen), "--out", str(out), "--no-progress", "--rerun", "off",
+                     "--force", "--set", "sumo.end_s=300"]) == 0
+    listed = set(json.loads((out / simulation.OWN_FILE).read_text())["files"])
+    here = {p.name for p in out.iterdir()} - {simulation.OWN_FILE}
+    assert not (out / "long.rrd").exists()
+    assert (out / "notes.txt").read_text() == "mine"
+    assert listed == here - {"notes.txt"}
+    assert json.loads((out / "run_stats.json").read_text())["steps"] >= 299
+
+
+@pytest.mark.sumo
 def test_a_full_disk_during_a_run_is_one_message_and_no_half_written_folder(tmp_path):
     require_unshare_root("a small tmpfs disk to fill")
     scen = _long_scenario(tmp_path)

@@ -22,6 +22,10 @@ After SUMO has moved the vehicles, :meth:`Controller.step` runs:
 Each vehicle is driven by one of three: SUMO alone (vClasses without parameters), the
 paper's readings or the physical mode (SUMO's own choice, capped where roughness and
 physics say so).
+
+Stages 4–6 run as compiled loops over the vehicles (:mod:`.step_kernels`, one per mode, each
+stage a function of its own there), with the arithmetic of the model layer's functions in
+the same order; only the calls into SUMO stay here.
 """
 
 from __future__ import annotations
@@ -34,10 +38,10 @@ import pandas as pd
 
 from ..model import roadload as rl
 from ..model import vehicle_classes
-from ..model.driver import chain_steady_state, driver_pedal, feedforward_gain
-from ..model.mobility import ENGINE, N_STATES, POS, SPEED
+from ..model.driver import chain_steady_state, feedforward_gain
+from ..model.mobility import N_STATES, SPEED
 from ..model.params import VEHICLE_CLASSES
-from ..model.stepper import DiscreteBank, correct_speed, step
+from ..model.stepper import DiscreteBank
 from ..scenario import Scenario
 from . import corridors as corr
 from .errors import SimulationError
@@ -151,6 +155,12 @@ class Controller:
         self._set_speed_mode = sumo_call(lib, "vehicle", "setSpeedMode")
         self._set_speed_factor = sumo_call(lib, "vehicle", "setSpeedFactor")
         self._route_rows: dict[tuple, np.ndarray] = {}  # a route's edges → their indices
+        self._every_row = np.arange(0)  # a range, sliced for "all rows" as an index
+        if s.controller:
+            # here, not at the top: numba's import takes most of a second, and only runs
+            # that drive vehicles need the compiled stages
+            from . import step_kernels
+            self._kernels = step_kernels
 
     def declared_models(self) -> list:
         """The models the scenario names (physical ones as their class defaults)."""
@@ -240,7 +250,8 @@ class Controller:
         if model not in self.phys_models:
             self.phys_models.append(model)
             self.road = rl.RoadArrays.of([p.road for p in self.phys_models])
-            self._one_road = _OneRoad(self.road, 0)
+            road = self.road  # the wheel energy of a litre, as roadload.fuel_l divides by it
+            self.phys_wheel_J_per_l = road.powertrain_efficiency * road.fuel_lhv_MJ_per_l * 1e6
             # the speed each model can hold on each edge depends on the edge alone: once
             net, ref = self.net, self.s.iri_reference_m_per_km
             self.phys_top = np.array([rl.top_speed_m_s(_OneRoad(self.road, m), net.iri,
@@ -610,70 +621,47 @@ class Controller:
 
     def paper_stage(self, rows, speeds: np.ndarray) -> int:
         """The paper's readings: pedal → exact model step → the speed that drives its distance."""
-        f = self.fleet
-        z, v = f.z[rows], speeds[rows]
-        self.sync_with_sumo(rows, z, v)
-        odo = f.odo[rows]
-        z[:, POS] = odo
-        edge, model = f.edge[rows], f.model[rows]
-        pedal, pidx = self.pedal(rows, z, edge, model)
-        z_new = self.model_step(z, model, self.net.iri_level[edge], pidx, pedal)
-        f.z[rows] = z_new
-        f.pedal[rows] = pedal
-        f.ft[rows] = self.ft_gain[model] * z_new[:, ENGINE]
-        return self.send_speeds(rows, self.speed_command(z_new[:, POS] - odo, v))
+        which, cmd = self.paper_model(self._row_index(rows), speeds)
+        return self.send_speeds(which, cmd)
 
-    def sync_with_sumo(self, rows, z: np.ndarray, v: np.ndarray) -> None:
-        """Where SUMO drove slower than commanded, the model takes SUMO's speed (no wind-up).
+    def paper_model(self, rows: np.ndarray, speeds: np.ndarray) -> tuple:
+        """Stages 4–6 for fleet rows ``rows`` (``speeds``: SUMO's, by row), in one compiled
+        loop (``step_kernels.paper_stage``): where SUMO held a vehicle the model takes its
+        speed, the driver's pedal (or the type's constant one) on the bank's levels, one
+        exact step of the model, the speed command.  Returns (the rows whose command
+        changed, their commands [m/s])."""
+        f, s, bank, net = self.fleet, self.s, self.bank, self.net
+        cmd = np.empty(rows.size)
+        send = self._kernels.paper_stage(
+            rows, f.z, speeds, f.odo, f.v_sent, f.v_prev, f.v_max, f.speed_factor, f.edge,
+            f.model, f.pedal, f.ft, net.speed, net.iri, net.iri_level, self.ff, self.ft_gain,
+            bank.phi, bank.gamma, bank.pedal_levels, bank._unit_grid, bank.iri_levels.size,
+            s.pedal_mode == "driver", s.driver_gain_N_per_m_s, s.pedal_max_N, self.dt,
+            self.ballistic, HELD_TOLERANCE_M_S, COMMAND_TOLERANCE_M_S, cmd)
+        return rows[send], cmd[send]
 
-        The model has no brake: SUMO's braking is the driver's, not a drivetrain state that
-        should persist once released, so only a non-negative acceleration is kept.
-        """
-        f = self.fleet
-        held = np.abs(v - f.v_sent[rows]) > HELD_TOLERANCE_M_S  # NaN (no command yet): False
-        if held.any():
-            correct_speed(z, held, v[held],
-                          np.maximum((v[held] - f.v_prev[rows][held]) / self.dt, 0.0))
+    def send_speeds(self, which: np.ndarray, cmd: np.ndarray) -> int:
+        """``setSpeed`` to the vehicles of rows ``which`` (it persists in SUMO)."""
+        return self._send(which, cmd, self._set_speed, self.fleet.v_sent, "speed")
 
-    def pedal(self, rows, z: np.ndarray, edge: np.ndarray,
-              model: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The pedal of each vehicle [N] and its index among the bank's levels: the driver's
-        toward the speed SUMO would choose, or the type's constant pedal (``edge`` and
-        ``model``: each vehicle's edge and model index)."""
-        f, s, bank = self.fleet, self.s, self.bank
-        if s.pedal_mode == "driver":
-            v_des = np.minimum(f.v_max[rows], f.speed_factor[rows] * self.net.speed[edge])
-            pedal = driver_pedal(v_des, z[:, SPEED], self.iri_under(edge), self.ff[model],
-                                 s.driver_gain_N_per_m_s, s.pedal_max_N)
-            pidx = bank.pedal_index(pedal)
-            return bank.pedal_levels[pidx], pidx
-        pedal = f.pedal[rows]
-        return pedal, bank.pedal_index(pedal)
+    def _row_index(self, rows) -> np.ndarray:
+        """Rows as an index array (``slice(None)``: all of them, a view of a cached range)."""
+        if not isinstance(rows, slice):
+            return rows
+        n = len(self.fleet)
+        if self._every_row.size < n:
+            self._every_row = np.arange(max(2 * n, 64))
+        return self._every_row[:n]
 
-    def model_step(self, z, model, iri_level, pidx, pedal) -> np.ndarray:
-        """One exact step of every vehicle at once (``stepper.step``)."""
-        bank = self.bank
-        return step(bank, z, bank.index(model, iri_level, pidx), pedal)
-
-    def speed_command(self, dx: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """The speed [m/s] whose SUMO position update covers the model's distance ``dx``
-        [m] over the step (SUMO's ballistic update averages the old and new speed)."""
-        cmd = (2.0 * dx / self.dt - v) if self.ballistic else dx / self.dt
-        return np.maximum(cmd, 0.0)
-
-    def send_speeds(self, rows, cmd: np.ndarray) -> int:
-        """``setSpeed`` where the command changed (it persists in SUMO)."""
-        f = self.fleet
-        send = np.flatnonzero(~(np.abs(cmd - f.v_sent[rows]) <= COMMAND_TOLERANCE_M_S))
-        which = send if isinstance(rows, slice) else rows[send]  # rows: an index or all
-        value = cmd[send]
-        ids = f.ids
-        who, what = list(map(ids.__getitem__, which.tolist())), value.tolist()
-        _drain(map(self._set_speed, who, what))
-        f.v_sent[which] = value
+    def _send(self, which: np.ndarray, value: np.ndarray, call, sent_col, kind: str) -> int:
+        """Send ``value`` to the vehicles of rows ``which`` with ``call`` (a setter of
+        libsumo's), noting it in the fleet's ``sent_col``."""
+        who, what = list(map(self.fleet.ids.__getitem__, which.tolist())), value.tolist()
+        _drain(map(call, who, what))
+        sent_col[which] = value
         if self.record:
-            self.sent += [("speed", v, c) for v, c in zip(who, what)]
-        return send.size
+            self.sent += [(kind, v, c) for v, c in zip(who, what)]
+        return which.size
 
     def physical_stage(self, rows: np.ndarray, speeds: np.ndarray, moved: np.ndarray) -> int:
         """The physical mode: account the step SUMO made, then bound the next one.
@@ -683,66 +671,38 @@ class Controller:
         roughness and grade of the edge (a speed factor, sent on entering an edge).
         SUMO keeps everything else: acceleration, sigma, car-following, lane changes.
         """
-        f = self.fleet
-        model, edge = f.model[rows], f.edge[rows]
-        one = len(self.phys_models) == 1
-        # one physical model (the usual case): its parameters as scalars, broadcast
-        road = self._one_road if one else self.road.take(model)
-        force = self.book_energy(rows, model, edge, road, speeds, moved, one)
-        f.ft[rows] = force
-        gain = self.phys_gain[0] if one else self.phys_gain[model]
-        f.pedal[rows] = np.clip(force / gain, 0.0, self.s.pedal_max_N)
-        return self.send_speed_factors(rows, edge)
+        rows = self._row_index(rows)
+        self.book_energy(rows, speeds, moved)
+        return self.send_speed_factors(rows)
 
-    def book_energy(self, rows, model, edge, road, speeds, moved, one: bool) -> np.ndarray:
-        """The road load of the step SUMO made, booked per edge and class; the mean
-        tractive force of the step [N]."""
-        f = self.fleet
-        v0, v1, dx = f.v_prev[rows], speeds[rows], moved[rows]
-        terms = tuple(t[0][edge] if one else t[model, edge] for t in self.phys_terms)
-        force, work, rough = rl.step_energy_J(road, terms, v0, v1, dx)
-        # by the flat index of (edge, class): np.add.at's fast path, in the same order
-        key = edge * len(VEHICLE_CLASSES) + (self.phys_class[0] if one
-                                             else self.phys_class[model])
-        acc = self._energy_flat
-        np.add.at(acc["distance_m"], key, dx)
-        np.add.at(acc["time_s"], key, self.s.step_length_s)  # queued ones too
-        np.add.at(acc["wheel_J"], key, work)
-        np.add.at(acc["roughness_J"], key, rough)
-        np.add.at(acc["fuel_l"], key, rl.fuel_l(road, work))
-        return force
+    def book_energy(self, rows: np.ndarray, speeds: np.ndarray, moved: np.ndarray) -> None:
+        """The road load of the step SUMO made (``roadload.step_energy_J``), booked per edge
+        and class; each vehicle's mean tractive force over it [N] and the pedal whose
+        steady force that is (one compiled loop, ``step_kernels.book_energy``)."""
+        f, t, acc, road = self.fleet, self.phys_terms, self._energy_flat, self.road
+        self._kernels.book_energy(
+            rows, speeds, moved, f.v_prev, f.edge, f.model, t[0], t[1], t[2], road.mass_kg,
+            road.crr_per_iri, road.crr_v2_per_iri_s2_m2, self.phys_wheel_J_per_l,
+            self.phys_gain, self.phys_class, len(VEHICLE_CLASSES), self.s.step_length_s,
+            self.s.pedal_max_N, acc["distance_m"], acc["time_s"], acc["wheel_J"],
+            acc["roughness_J"], acc["fuel_l"], f.ft, f.pedal)
 
-    def send_speed_factors(self, rows, edge) -> int:
+    def send_speed_factors(self, rows: np.ndarray) -> int:
         """Send each vehicle entering an edge the speed factor of that edge's roughness.
 
         The speed SUMO would choose there, min(vType maxSpeed, limit × speedFactor), is
-        kept as the driver's share of it on this roughness, and no higher than the speed
-        the vehicle's power can hold on this edge's roughness and grade.  Where neither
-        binds (a good road, a grade the engine takes) the vehicle's own factor stays.
+        kept as the driver's share of it on this roughness (``roadload.speed_factor_of``),
+        and no higher than the speed the vehicle's power can hold on this edge's roughness
+        and grade (``roadload.top_speed_m_s``).  Where neither binds (a good road, a grade
+        the engine takes) the vehicle's own factor stays.
         """
         f = self.fleet
-        new = np.flatnonzero(f.sf_edge[rows] != edge)
-        if not new.size:
+        which, value = self._kernels.entering_speed_factors(
+            rows, f.edge, f.sf_edge, f.speed_factor, f.sf_sent, f.v_max, f.model,
+            self.net.speed, *self.phys_speed_terms, self.phys_top, SPEED_FACTOR_TOLERANCE)
+        if not which.size:
             return 0
-        r, e = (new if isinstance(rows, slice) else rows[new]), edge[new]
-        lane = self.net.speed[e]
-        sf0 = f.speed_factor[r]
-        v_base = np.minimum(f.v_max[r], lane * sf0)
-        m = f.model[r]
-        terms = tuple(t[m, e] for t in self.phys_speed_terms)
-        v_des = v_base * rl.speed_factor_of(terms, v_base)  # rl.desired_speed_factor
-        v_des = np.minimum(v_des, self.phys_top[m, e])  # rl.top_speed_m_s per edge
-        sf = np.where(v_des < v_base, v_des / lane, sf0)
-        f.sf_edge[r] = e
-        now = np.where(np.isnan(f.sf_sent[r]), sf0, f.sf_sent[r])
-        send = np.flatnonzero(np.abs(sf - now) > SPEED_FACTOR_TOLERANCE)
-        ids, which, value = f.ids, r[send], sf[send]
-        who, what = list(map(ids.__getitem__, which.tolist())), value.tolist()
-        _drain(map(self._set_speed_factor, who, what))
-        f.sf_sent[which] = value
-        if self.record:
-            self.sent += [("speed_factor", v, c) for v, c in zip(who, what)]
-        return send.size
+        return self._send(which, value, self._set_speed_factor, f.sf_sent, "speed_factor")
 
     def energy_table(self) -> pd.DataFrame:
         """Per edge and physical class: vehicle-km, vehicle-hours (the steps a vehicle of

@@ -3,9 +3,10 @@ results intact.
 
 The run works in a folder of its own beside the final one (``.NAME.partial-*``) and moves its
 files in with two renames only when it is complete.  It replaces only files an earlier run of
-ours wrote there (listed in ``OWN_FILE``); a folder holding other files is refused unless
-``force``.  Two runs into one folder at once: the second is refused (a lock file).  Space and
-writability are checked before SUMO starts.
+ours wrote there (listed in ``OWN_FILE``), and those of them it doesn't write again go, so
+that the folder holds one run's results; a folder holding other files is refused unless
+``force`` (and those files are kept).  Two runs into one folder at once: the second is
+refused (a lock file).  Space and writability are checked before SUMO starts.
 """
 
 from __future__ import annotations
@@ -33,9 +34,10 @@ def run(s: Scenario, out_dir=None, *, progress: bool = False, write: bool = True
     With ``out_dir`` the run is as safe as a batch run: it works in a folder of its own
     beside ``out_dir`` and moves its files in only when it is complete, so a run that fails
     or is interrupted leaves the earlier results intact (and ``run_failed.json`` saying
-    what happened).  It replaces only files an earlier run of ours wrote there: a folder
-    holding other files is refused unless ``force``.  Two runs into one folder at once:
-    the second is refused.  Space and writability are checked before SUMO starts.
+    what happened).  It replaces only files an earlier run of ours wrote there (those it
+    doesn't write again go): a folder holding other files is refused unless ``force``.
+    Two runs into one folder at once: the second is refused.  Space and writability are
+    checked before SUMO starts.
     """
     if out_dir is None or not write:
         return _run(s, out_dir, progress=progress, write=write, observers=observers, gui=gui)
@@ -56,8 +58,8 @@ def run(s: Scenario, out_dir=None, *, progress: bool = False, write: bool = True
             r = _run(s, work, progress=progress, write=write, observers=observers, gui=gui)
             written = {p.name for p in work.iterdir()}
             _write_json(work / OWN_FILE, {"scenario": s.name, "finished": time.time(),
-                                          "files": sorted((ours - {FAILED_FILE}) | written)})
-            _swap_in(work, final)
+                                          "files": sorted(written)})
+            _swap_in(work, final, stale=ours - written)
         except OSError as exc:  # a full or read-only disk while the run wrote
             _record_failure(final, s, exc)
             raise SimulationError(f"--out {final}: could not write the run ({exc.strerror}: "
@@ -144,14 +146,15 @@ def _recover(final: Path) -> None:
             os.rename(prev, final)
 
 
-def _swap_in(work: Path, final: Path) -> None:
-    """Make ``work`` the run folder in two renames: files of the earlier folder that this
-    run did not write (the user's, with --force, or an earlier run's) are linked in first,
-    so nothing but what this run wrote is replaced."""
+def _swap_in(work: Path, final: Path, stale: set = frozenset()) -> None:
+    """Make ``work`` the run folder in two renames.  Files of the earlier folder that this
+    run did not write are linked in first (the user's, kept with --force), except
+    ``stale``: an earlier run's own files this run did not write again (a ``.rrd`` of a run
+    that logged Rerun, before one that doesn't), which would pass for this run's."""
     if final.is_dir():
         for item in final.iterdir():
             target = work / item.name
-            if target.exists() or item.name == FAILED_FILE:
+            if target.exists() or item.name in stale or item.name == FAILED_FILE:
                 continue
             if item.is_dir():
                 shutil.copytree(item, target, copy_function=os.link)

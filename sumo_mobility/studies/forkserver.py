@@ -46,7 +46,7 @@ PRELOAD = ("numpy", "scipy", "pandas", "pandas.io.formats.csvs", "pyproj", "xml.
            "xml.sax.expatreader", "sumolib", "sumolib.net", "traci", "libsumo",
            "sumo_mobility.scenario.sweep", "sumo_mobility.simulation",
            "sumo_mobility.simulation.session", "sumo_mobility.simulation.run_folder",
-           "sumo_mobility.studies.worker")
+           "sumo_mobility.simulation.step_kernels", "sumo_mobility.studies.worker")
 
 #: how long the batch waits for the server to have imported everything [s]
 READY_TIMEOUT_S = 120.0
@@ -85,6 +85,9 @@ def serve(parent: int) -> int:
     with contextlib.suppress(Exception):  # cached: each run records them
         from ..scenario import provenance
         provenance.versions()
+    with contextlib.suppress(Exception):  # compiled (or loaded from numba's cache) once here
+        from ..simulation import step_kernels
+        step_kernels.warm()
     loaded = "libsumo" in sys.modules and sys.modules["libsumo"].isLoaded()
     # what the server holds is never collected, so a child's collections don't scan it (and
     # don't copy every page of it for writing to its GC headers)

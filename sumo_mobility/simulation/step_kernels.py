@@ -1,0 +1,225 @@
+"""The controller's per-vehicle arithmetic, compiled: stages 4–6 as one loop each.
+
+Why compiled: SUMO's step between two of ours evicts our code from this machine's caches,
+and every distinct numpy call pays for it again, about 11 µs each (``python
+bench/cold_after_step.py``: 16 small calls take 255 µs straight after SUMO's step and 58 µs
+when run again; on other arrays, with the code warm and the data cold, 96 µs).  Written
+with numpy, the paper stage made about 50 numpy calls a step and the physical stage about 35
+(counted in the code these loops replace): at 1,000 vehicles, a large part of what the
+controller added beyond its calls into SUMO.  One compiled loop per stage pays it once.
+
+Each kernel does exactly the arithmetic of the numpy functions it replaces, in the same
+order (so the same values, bit for bit; ``tests/test_step_kernels.py`` checks each against
+them): :func:`stepper.correct_speed`, :func:`driver.driver_pedal`,
+:meth:`DiscreteBank.pedal_index`, :func:`stepper.step` (``einsum`` sums a row's six products
+as ((p0 + p2) + p4) + ((p1 + p3) + p5)), :func:`roadload.step_energy_J`,
+:func:`roadload.fuel_l`, :func:`roadload.speed_factor_of`.  numpy's ``minimum``, ``maximum``
+and ``clip`` keep a NaN; :func:`_min` and :func:`_max` do too.
+
+The kernels are compiled once per machine and cached beside this file (numba's
+``cache=True``); a batch's fork server compiles them before its first fork (:func:`warm`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+#: below this a step's distance counts as none (roadload's _TINY) [m]
+_TINY = 1e-12
+#: the state columns (mobility.STATES): rack, rack rate, engine, position, speed, accel
+_ENGINE, _POS, _SPEED, _ACCEL = 2, 3, 4, 5
+
+
+@njit(cache=True, inline="always")
+def _max(a, b):
+    """np.maximum of two floats: a NaN wins."""
+    if a != a:
+        return a
+    return a if a >= b else b
+
+
+@njit(cache=True, inline="always")
+def _min(a, b):
+    """np.minimum of two floats: a NaN wins."""
+    if a != a:
+        return a
+    return a if a <= b else b
+
+
+@njit(cache=True, inline="always")
+def nearest_level(levels, unit_grid, x):
+    """The index of the pedal level nearest to a force [N] (DiscreteBank.pedal_index)."""
+    top = levels.size - 1
+    if unit_grid:  # levels 0, 1, …, N: the rounded force, clipped
+        r = _min(_max(np.rint(x), 0.0), float(top))
+        return np.int64(r)
+    if top == 0:
+        return np.int64(0)
+    hi = np.searchsorted(levels, x)  # side="left", as numpy's
+    hi = min(max(hi, 1), max(top, 1))
+    lo = hi - 1
+    return hi if abs(levels[hi] - x) < abs(x - levels[lo]) else lo
+
+
+@njit(cache=True, inline="always")
+def sync_with_sumo(zk, v, v_sent, v_prev, dt, held_tol):
+    """Stage 4a: where SUMO drove slower than commanded, the model takes SUMO's speed
+    (stepper.correct_speed: no wind-up).  The model has no brake: SUMO's braking is the
+    driver's, not a drivetrain state that should persist once released, so only a
+    non-negative acceleration is kept.  A vehicle with no command yet (NaN) isn't held."""
+    if abs(v - v_sent) > held_tol:
+        zk[_SPEED] = v
+        zk[_ACCEL] = _max((v - v_prev) / dt, 0.0)
+
+
+@njit(cache=True, inline="always")
+def driver_pedal(v_max, speed_factor, lane_speed, iri, ff, v, gain_N_per_m_s, max_N):
+    """Stage 4b: the driver's pedal [N] toward the speed SUMO would choose
+    (driver.driver_pedal, clipped to 0..max_N)."""
+    v_des = _min(v_max, speed_factor * lane_speed)
+    return _min(_max(ff * iri * v_des + gain_N_per_m_s * (v_des - v), 0.0), max_N)
+
+
+@njit(cache=True, inline="always")
+def exact_step(phi, gamma, row, zk, pedal, out):
+    """Stage 5: one exact step, z ← Φ·z + Γ·u (stepper.step), into ``out``; each row's six
+    products summed in einsum's order."""
+    for r in range(6):
+        a = phi[row, r, 0] * zk[0] + phi[row, r, 2] * zk[2] + phi[row, r, 4] * zk[4]
+        b = phi[row, r, 1] * zk[1] + phi[row, r, 3] * zk[3] + phi[row, r, 5] * zk[5]
+        out[r] = (a + b) + gamma[row, r] * pedal
+
+
+@njit(cache=True, inline="always")
+def speed_command(dx, v, dt, ballistic):
+    """Stage 6: the speed [m/s] whose SUMO position update covers the model's distance
+    ``dx`` [m] over the step (SUMO's ballistic update averages the old and new speed)."""
+    return _max((2.0 * dx / dt - v) if ballistic else dx / dt, 0.0)
+
+
+@njit(cache=True)
+def paper_stage(rows, z, speeds, odo, v_sent, v_prev, v_max, speed_factor, edge, model,
+                pedal_col, ft_col, net_speed, net_iri, iri_level, ff, ft_gain, phi, gamma,
+                pedal_levels, unit_grid, n_iri, driver, gain_N_per_m_s, max_N, dt, ballistic,
+                held_tol, cmd_tol, cmd_out):
+    """Stages 4–6 of the paper's readings for fleet rows ``rows``: SUMO's speed where it
+    held a vehicle, the pedal (the driver's, or the type's constant one, on the bank's
+    levels), one exact model step, the speed command.
+
+    Writes the fleet's ``z``, ``pedal_col`` and ``ft_col`` rows and ``cmd_out[k]``, the
+    command of ``rows[k]``; returns the positions k whose command changed (to be sent).
+    """
+    n = rows.size
+    send = np.empty(n, np.int64)
+    n_send = 0
+    zk = np.empty(6)
+    npd = pedal_levels.size
+    for k in range(n):
+        i = rows[k]
+        v = speeds[i]
+        for j in range(6):
+            zk[j] = z[i, j]
+        sync_with_sumo(zk, v, v_sent[i], v_prev[i], dt, held_tol)
+        zk[_POS] = odo[i]
+        e, m = edge[i], model[i]
+        if driver:
+            pidx = nearest_level(pedal_levels, unit_grid, driver_pedal(
+                v_max[i], speed_factor[i], net_speed[e], net_iri[e], ff[m], zk[_SPEED],
+                gain_N_per_m_s, max_N))
+            pedal = pedal_levels[pidx]
+        else:
+            pedal = pedal_col[i]
+            pidx = nearest_level(pedal_levels, unit_grid, pedal)
+        exact_step(phi, gamma, (m * n_iri + iri_level[e]) * npd + pidx, zk, pedal, z[i])
+        pedal_col[i] = pedal
+        ft_col[i] = ft_gain[m] * z[i, _ENGINE]
+        cmd = speed_command(z[i, _POS] - zk[_POS], v, dt, ballistic)
+        cmd_out[k] = cmd
+        if not abs(cmd - v_sent[i]) <= cmd_tol:  # a NaN (none sent yet) sends
+            send[n_send] = k
+            n_send += 1
+    return send[:n_send]
+
+
+@njit(cache=True)
+def book_energy(rows, speeds, moved, v_prev, edge, model, load_a, load_b, load_k, mass_kg,
+                crr_per_iri, crr_v2, wheel_J_per_l, gain, cls, n_cls, step_s, max_N,
+                distance_m, time_s, wheel_J, roughness_J, fuel_l, ft_col, pedal_col):
+    """The physical mode's account of the step SUMO made: its road load
+    (roadload.step_energy_J) booked per edge and class in the vehicles' order (as np.add.at
+    books it), each vehicle's mean tractive force [N] and the pedal whose steady force
+    that is into ``ft_col`` and ``pedal_col``.  ``load_*`` are (model, edge) tables, the
+    rest per model; ``wheel_J_per_l`` is efficiency · LHV [MJ/l] · 1e6, which
+    roadload.fuel_l divides by."""
+    for k in range(rows.size):
+        i = rows[k]
+        e, m = edge[i], model[i]
+        v0, v1, dx = v_prev[i], speeds[i], moved[i]
+        safe = dx if dx > _TINY else 1.0
+        inertia = mass_kg[m] * (v1 * v1 - v0 * v0) / (2.0 * safe) if dx > _TINY else 0.0
+        vm = 0.5 * (v0 + v1)
+        force = inertia + (load_a[m, e] + load_b[m, e] * vm * vm)
+        work = _max(force, 0.0) * dx
+        rough = load_k[m, e] * (crr_per_iri[m] + crr_v2[m] * vm * vm) * dx \
+            if force > 0 else 0.0
+        key = e * n_cls + cls[m]
+        distance_m[key] += dx
+        time_s[key] += step_s
+        wheel_J[key] += work
+        roughness_J[key] += rough
+        fuel_l[key] += work / wheel_J_per_l[m]
+        ft_col[i] = force
+        pedal_col[i] = _min(_max(force / gain[m], 0.0), max_N)
+
+
+@njit(cache=True)
+def entering_speed_factors(rows, edge, sf_edge, speed_factor, sf_sent, v_max, model,
+                           net_speed, rougher, field, vrough, top, tol):
+    """The physical mode's speed factor for each vehicle of ``rows`` that entered an edge
+    (send_speed_factors' rule; roadload.speed_factor_of, capped at the edge's top speed);
+    marks its edge as chosen for.  Returns (rows to send, their factors)."""
+    n = rows.size
+    out_rows = np.empty(n, np.int64)
+    out_sf = np.empty(n)
+    n_out = 0
+    for k in range(n):
+        i = rows[k]
+        e = edge[i]
+        if sf_edge[i] == e:
+            continue
+        m = model[i]
+        lane = net_speed[e]
+        sf0 = speed_factor[i]
+        v_base = _min(v_max[i], lane * sf0)
+        if rougher[m, e]:
+            factor = _min(field[m, e], vrough[m, e] / _max(v_base, _TINY))
+        else:
+            factor = 1.0
+        v_des = _min(v_base * factor, top[m, e])
+        sf = v_des / lane if v_des < v_base else sf0
+        sf_edge[i] = e
+        now = sf0 if sf_sent[i] != sf_sent[i] else sf_sent[i]
+        if abs(sf - now) > tol:
+            out_rows[n_out] = i
+            out_sf[n_out] = sf
+            n_out += 1
+    return out_rows[:n_out], out_sf[:n_out]
+
+
+def warm() -> None:
+    """Compile (or load from the cache) every kernel, on a one-vehicle fleet: a fork server
+    calls this before its first fork, so that no run pays for it."""
+    i1, f1 = np.zeros(1, np.int64), np.zeros(1)
+    z = np.zeros((1, 6))
+    paper_stage(i1, z, f1, f1.copy(), np.full(1, np.nan), f1.copy(), np.ones(1), np.ones(1),
+                i1, i1, f1.copy(), f1.copy(), np.ones(1), f1.copy(), i1, f1.copy(), f1.copy(),
+                np.zeros((1, 6, 6)), np.zeros((1, 6)), np.zeros(1), False, 1, True, 1.0, 1.0,
+                1.0, False, 1e-6, 1e-4, f1.copy())
+    t = np.zeros((1, 1))
+    book_energy(i1, f1, f1.copy(), f1.copy(), i1, i1, t, t.copy(), t.copy(), np.ones(1), f1,
+                f1.copy(), np.ones(1), np.ones(1), i1, 1, 1.0, 1.0, f1.copy(), f1.copy(),
+                f1.copy(), f1.copy(), f1.copy(), f1.copy(), f1.copy())
+    entering_speed_factors(i1, i1, np.full(1, -1), np.ones(1), np.full(1, np.nan), np.ones(1),
+                           i1, np.ones(1), np.zeros((1, 1), np.bool_), t.copy() + 1, t + 1,
+                           t + 1, 1e-9)
