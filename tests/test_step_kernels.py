@@ -214,3 +214,54 @@ def test_the_speed_factor_on_entering_an_edge_is_the_field_rules(n_models):
     np.testing.assert_array_equal(value, sf[send])
     np.testing.assert_array_equal(got_edge, c["edge"])  # every edge now chosen for
     assert 0 < which.size < new.size
+
+
+def test_the_edge_tracking_loops_are_the_numpy_rules():
+    """Stage 3's loops: who is past its edge's end (and just got there, on a corridor's
+    route), whose route index SUMO moved on, and where those entered their new edge."""
+    rng = np.random.default_rng(9)
+    n = 1000
+    odo, end = rng.uniform(0, 100, n), rng.uniform(0, 100, n)
+    at = rng.random(n) < 0.05
+    end[at] = odo[at]  # exactly at the end counts as past it
+    polling, corridors = rng.random(n) < 0.5, rng.random(n) < 0.3
+    poll_want = np.flatnonzero(odo >= end)
+    fresh = poll_want[~polling[poll_want]]
+    crossed_want = fresh[corridors[fresh]]
+    polling_want = polling.copy()
+    polling_want[fresh] = True
+    got_polling = polling.copy()
+    poll, crossed = sk.past_edge_end(odo, end, got_polling, corridors)
+    np.testing.assert_array_equal(poll, poll_want)
+    np.testing.assert_array_equal(crossed, crossed_want)
+    np.testing.assert_array_equal(got_polling, polling_want)
+    assert crossed.size and fresh.size > crossed.size
+
+    route_index = rng.integers(0, 8, n)
+    r1 = route_index[poll] + rng.choice([-1, 0, 1, 2], poll.size)
+    r1[rng.random(poll.size) < 0.1] = -1
+    on_want = np.flatnonzero((r1 != route_index[poll]) & (r1 >= 0))
+    on = sk.moved_on(poll, r1, route_index)
+    np.testing.assert_array_equal(on, on_want)
+
+    rows, r1 = poll[on], r1[on]
+    edge, pos, lane_len = rng.integers(0, 50, on.size), rng.uniform(0, 5, on.size), \
+        rng.uniform(5, 200, on.size)
+    cols = {"route_index": route_index.copy(), "edge": rng.integers(0, 50, n),
+            "entry_odo": rng.uniform(0, 9, n), "end_odo": end.copy(), "polling": polling_want}
+    want = {k: v.copy() for k, v in cols.items()}
+    entry_want = odo[rows] - pos
+    r0_want = want["route_index"][rows].copy()
+    want["route_index"][rows], want["edge"][rows] = r1, edge
+    want["entry_odo"][rows], want["end_odo"][rows] = entry_want, entry_want + lane_len
+    want["polling"][rows] = False
+    r0, entry = np.empty(rows.size, np.int64), np.empty(rows.size)
+    k = sk.enter_edges(rows, r1, edge, pos, lane_len, odo, corridors, cols["route_index"],
+                       cols["edge"], cols["entry_odo"], cols["end_odo"], cols["polling"], r0,
+                       entry)
+    for name in cols:
+        np.testing.assert_array_equal(cols[name], want[name])
+    np.testing.assert_array_equal(r0, r0_want)
+    np.testing.assert_array_equal(entry, entry_want)
+    np.testing.assert_array_equal(k, np.flatnonzero(corridors[rows]))
+    assert 0 < k.size < rows.size

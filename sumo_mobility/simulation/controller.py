@@ -25,13 +25,14 @@ physics say so).
 
 Stages 4–6 run as compiled loops over the vehicles (:mod:`.step_kernels`, one per mode, each
 stage a function of its own there), with the arithmetic of the model layer's functions in
-the same order; only the calls into SUMO stay here.
+the same order, and so does stage 3's arithmetic; the calls into SUMO stay here.
 """
 
 from __future__ import annotations
 
 from collections import deque
 from dataclasses import fields
+from itertools import repeat
 
 import numpy as np
 import pandas as pd
@@ -156,11 +157,10 @@ class Controller:
         self._set_speed_factor = sumo_call(lib, "vehicle", "setSpeedFactor")
         self._route_rows: dict[tuple, np.ndarray] = {}  # a route's edges → their indices
         self._every_row = np.arange(0)  # a range, sliced for "all rows" as an index
-        if s.controller:
-            # here, not at the top: numba's import takes most of a second, and only runs
-            # that drive vehicles need the compiled stages
-            from . import step_kernels
-            self._kernels = step_kernels
+        # here, not at the top: numba's import takes most of a second, and only a run
+        # needs the compiled stages (not `sumo-mobility iri show`, say)
+        from . import step_kernels
+        self._kernels = step_kernels
 
     def declared_models(self) -> list:
         """The models the scenario names (physical ones as their class defaults)."""
@@ -458,28 +458,25 @@ class Controller:
         f = self.fleet
         # the vehicles polling are exactly those past their edge's end: a vehicle starts
         # polling there and stops only when its next edge (and end) is known
-        poll = np.flatnonzero(f.odo >= f.end_odo)
-        crossed = poll[~f.polling[poll]]
-        if crossed.size:
-            for i in crossed[f.corridors[crossed]].tolist():  # a corridor's last edge left
-                vid = f.ids[i]
-                for ci, _k0, k1 in self.route_corridors[vid]:
-                    if f.route_index[i] == k1:
-                        self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i],
-                                                              f.odo[i]), f.end_odo[i])
-            f.polling[crossed] = True
+        poll, crossed = self._kernels.past_edge_end(f.odo, f.end_odo, f.polling, f.corridors)
+        for i in crossed.tolist():  # a corridor's last edge left
+            vid = f.ids[i]
+            for ci, _k0, k1 in self.route_corridors[vid]:
+                if f.route_index[i] == k1:
+                    self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i],
+                                                          f.odo[i]), f.end_odo[i])
         if poll.size:
             ids = list(map(f.ids.__getitem__, poll.tolist()))
             r1 = np.fromiter(map(self._get_route_index, ids), np.int64, poll.size)
-            on = np.flatnonzero((r1 != f.route_index[poll]) & (r1 >= 0))
+            on = self._kernels.moved_on(poll, r1, f.route_index)
             if on.size:
-                rows, r1, ids = poll[on], r1[on], [ids[k] for k in on.tolist()]
+                rows, r1, ids = poll[on], r1[on], list(map(ids.__getitem__, on.tolist()))
                 lanes = list(map(self._get_lane_id, ids))
                 edge = self._edges_at(ids, r1.tolist())
-                lane_edge = self.net.lane_edge
                 # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
-                stale = [k for k, (lane, e) in enumerate(zip(lanes, edge))
-                         if lane_edge.get(lane) != e]
+                on_lane = np.fromiter(map(self.net.lane_edge.get, lanes, repeat(-2)), np.int64,
+                                      len(lanes))
+                stale = np.flatnonzero(on_lane != np.array(edge, np.int64)).tolist()
                 if stale:
                     rows, r1, ids, lanes, edge = self._follow_replaced_routes(
                         rows, r1, ids, lanes, edge, stale)
@@ -559,16 +556,13 @@ class Controller:
         # the lane's length (an edge's lanes may differ), or the edge's for a lane unknown
         lane_len = np.fromiter(map(net.lane_length.get, lanes, net.length[edge].tolist()),
                                float, n)
-        odo = f.odo[rows]
-        entry = odo - pos
-        r0 = f.route_index[rows]
-        f.route_index[rows], f.edge[rows] = r1, edge
-        f.entry_odo[rows] = entry
-        f.end_odo[rows] = entry + lane_len
-        f.polling[rows] = False
-        for k in np.flatnonzero(f.corridors[rows]).tolist():
-            self._corridor_events(int(rows[k]), ids[k], int(r0[k]), int(r1[k]), t0,
-                                  odo0[rows[k]], entry[k], odo[k])
+        r0, entry = np.empty(n, np.int64), np.empty(n)
+        for k in self._kernels.enter_edges(rows, r1, edge, pos, lane_len, f.odo, f.corridors,
+                                           f.route_index, f.edge, f.entry_odo, f.end_odo,
+                                           f.polling, r0, entry).tolist():
+            i = int(rows[k])
+            self._corridor_events(i, ids[k], int(r0[k]), int(r1[k]), t0, odo0[i], entry[k],
+                                  f.odo[i])
 
     def _corridor_events(self, i: int, vid: str, r0: int, r1: int, t0: float, odo0: float,
                          entry: float, odo: float) -> None:

@@ -81,13 +81,13 @@ class Fleet:
         self._views()
 
     def _views(self) -> None:
-        """The column views of the first ``len(self)`` rows, as instance attributes."""
+        """The column views of the first ``len(self)`` rows, as instance attributes (one
+        slice per block, its rows taken apart in C: a step calls this twice, just after
+        SUMO's step, where every distinct numpy call pays again for cold caches)."""
         d, n, blocks = self.__dict__, self._n, self._blocks
         d["z"] = blocks["z"][:n]
         for dt, names in _BLOCKS.items():
-            blk = blocks[dt]
-            for j, name in enumerate(names):
-                d[name] = blk[j, :n]
+            d.update(zip(names, blocks[dt][:, :n]))
 
     def nbytes(self) -> int:
         """Bytes the fleet's arrays hold (capacity included)."""
@@ -121,15 +121,12 @@ class Fleet:
         if n1 > self._cap:
             self._allocate(max(2 * self._cap, n1))
         blocks = self._blocks
-        for name, v in values.items():
-            dtype, shape = COLUMNS[name]
-            arr = np.asarray(v, dtype).reshape((k,) + shape)
-            if name == "z":
-                blocks["z"][n0:n1] = arr
-            else:
-                blocks[dtype][_BLOCKS[dtype].index(name), n0:n1] = arr
+        blocks["z"][n0:n1] = np.asarray(values["z"], np.float64).reshape(k, N_STATES)
         s0 = self._next_serial
-        blocks[np.int64][-1, n0:n1] = np.arange(s0, s0 + k)
+        serial = range(s0, s0 + k)
+        for dtype, names in _BLOCKS.items():  # each block's new rows in one conversion
+            cols = [serial if name == _SERIAL else values[name] for name in names]
+            blocks[dtype][:, n0:n1] = np.array(cols, dtype).reshape(len(names), k)
         self._serial_of.update(zip(ids, range(s0, s0 + k)))
         self.__dict__["_next_serial"] = s0 + k
         self.ids.extend(ids)

@@ -1,4 +1,4 @@
-"""The controller's per-vehicle arithmetic, compiled: stages 4–6 as one loop each.
+"""The controller's per-vehicle arithmetic, compiled: stages 3–6 as a few loops.
 
 Why compiled: SUMO's step between two of ours evicts our code from this machine's caches,
 and every distinct numpy call pays for it again, about 11 µs each (``python
@@ -7,6 +7,8 @@ when run again; on other arrays, with the code warm and the data cold, 96 µs). 
 with numpy, the paper stage made about 50 numpy calls a step and the physical stage about 35
 (counted in the code these loops replace): at 1,000 vehicles, a large part of what the
 controller added beyond its calls into SUMO.  One compiled loop per stage pays it once.
+Stage 3 (the edge under each vehicle) keeps its calls into SUMO in Python, between three
+small loops: who is past its edge's end, whose route index moved on, where they entered.
 
 Each kernel does exactly the arithmetic of the numpy functions it replaces, in the same
 order (so the same values, bit for bit; ``tests/test_step_kernels.py`` checks each against
@@ -60,6 +62,65 @@ def nearest_level(levels, unit_grid, x):
     hi = min(max(hi, 1), max(top, 1))
     lo = hi - 1
     return hi if abs(levels[hi] - x) < abs(x - levels[lo]) else lo
+
+
+@njit(cache=True)
+def past_edge_end(odo, end_odo, polling, corridors):
+    """Stage 3, first look: the rows whose odometer is past their edge's end (their next
+    edge is asked of SUMO), and of those that just got there the ones whose route runs a
+    corridor (a corridor's exit may be due); those just there are marked polling."""
+    n = odo.size
+    poll = np.empty(n, np.int64)
+    crossed = np.empty(n, np.int64)
+    n_poll = n_crossed = 0
+    for i in range(n):
+        if odo[i] >= end_odo[i]:
+            poll[n_poll] = i
+            n_poll += 1
+            if not polling[i]:
+                polling[i] = True
+                if corridors[i]:
+                    crossed[n_crossed] = i
+                    n_crossed += 1
+    return poll[:n_poll], crossed[:n_crossed]
+
+
+@njit(cache=True)
+def moved_on(poll, r1, route_index):
+    """The positions k among rows ``poll`` whose route index SUMO moved on to ``r1[k]``
+    (-1: SUMO knows no route index for it)."""
+    out = np.empty(poll.size, np.int64)
+    m = 0
+    for k in range(poll.size):
+        if r1[k] != route_index[poll[k]] and r1[k] >= 0:
+            out[m] = k
+            m += 1
+    return out[:m]
+
+
+@njit(cache=True)
+def enter_edges(rows, r1, edge, pos, lane_len, odo, corridors, route_index, edge_col,
+                entry_odo, end_odo, polling, r0_out, entry_out):
+    """Stage 3, the vehicles of ``rows`` whose fronts moved onto route index ``r1`` (edge
+    ``edge``), ``pos`` into a lane ``lane_len`` long: where they entered it (odometer) and
+    where they leave it; polling ends.  Their route index before and entry into
+    ``r0_out`` and ``entry_out``; returns the positions whose route runs a corridor."""
+    with_corridor = np.empty(rows.size, np.int64)
+    m = 0
+    for k in range(rows.size):
+        i = rows[k]
+        entry = odo[i] - pos[k]
+        r0_out[k] = route_index[i]
+        entry_out[k] = entry
+        route_index[i] = r1[k]
+        edge_col[i] = edge[k]
+        entry_odo[i] = entry
+        end_odo[i] = entry + lane_len[k]
+        polling[i] = False
+        if corridors[i]:
+            with_corridor[m] = k
+            m += 1
+    return with_corridor[:m]
 
 
 @njit(cache=True, inline="always")
@@ -223,3 +284,8 @@ def warm() -> None:
     entering_speed_factors(i1, i1, np.full(1, -1), np.ones(1), np.full(1, np.nan), np.ones(1),
                            i1, np.ones(1), np.zeros((1, 1), np.bool_), t.copy() + 1, t + 1,
                            t + 1, 1e-9)
+    b1 = np.zeros(1, np.bool_)
+    past_edge_end(f1, f1.copy(), b1, b1.copy())
+    moved_on(i1, i1.copy(), i1.copy())
+    enter_edges(i1, i1.copy(), i1.copy(), f1.copy(), f1.copy(), f1.copy(), b1, i1.copy(),
+                i1.copy(), f1.copy(), f1.copy(), b1.copy(), i1.copy(), f1.copy())
