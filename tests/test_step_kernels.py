@@ -265,3 +265,44 @@ def test_the_edge_tracking_loops_are_the_numpy_rules():
     np.testing.assert_array_equal(entry, entry_want)
     np.testing.assert_array_equal(k, np.flatnonzero(corridors[rows]))
     assert 0 < k.size < rows.size
+
+
+WARM_CHECK = """
+import json, sys
+from sumo_mobility import scenario, simulation
+from sumo_mobility.scenario import with_changes
+from sumo_mobility.simulation import step_kernels as sk
+sk.warm()
+kernels = [n for n in dir(sk) if hasattr(getattr(sk, n), "signatures")]
+def count():
+    return {n: len(getattr(sk, n).signatures) for n in kernels}
+warm = count()
+for name, changes in json.loads(sys.argv[1]):
+    s = with_changes(scenario.load(name, changes), end_s=300)
+    session = simulation.Session(s, None, write=False)
+    session.start()
+    session.run_to_end(False)
+    session.close()
+print(json.dumps([warm, count()]))
+"""
+
+
+@pytest.mark.sumo
+def test_warm_compiles_every_signature_a_run_uses():
+    """The fork server's warm-up covers the types runs pass (a kernel called with another,
+    a read-only array say, would be loaded from the cache again in every forked run: about
+    20 ms each); in a fresh process, runs of both modes with corridors add no signature."""
+    import json
+    import subprocess
+    import sys
+
+    from conftest import REPO
+    runs = [(str(REPO / "scenarios" / "paper_track.toml"), []),
+            (str(REPO / "scenarios" / "urban_corridor.toml"), []),
+            (str(REPO / "scenarios" / "urban_corridor.toml"), [["vehicle.preset", "paper"]])]
+    out = subprocess.run([sys.executable, "-c", WARM_CHECK, json.dumps(runs)], cwd=REPO,
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    warm, after = json.loads(out.stdout.strip().splitlines()[-1])
+    assert after == warm
+    assert warm["paper_stage"] == warm["book_energy"] == warm["past_edge_end"] == 1

@@ -42,10 +42,18 @@ def prepare(s: Scenario, net_path: Path) -> tuple[NetArrays, pd.Series]:
     index = {e: i for i, e in enumerate(edges["edge_id"])}
     lane_edge = {lane.getID(): index[e.getID()] for e in net.getEdges() if e.getID() in index
                  for lane in e.getLanes()}
-    return NetArrays(edges, index,
-                     edges["length_m"].to_numpy(float), edges["speed_m_s"].to_numpy(float),
-                     iri.loc[edges["edge_id"]].to_numpy(float), np.zeros(len(edges), int),
-                     edges["grade"].to_numpy(float), lanes, lane_edge, net), iri
+    return NetArrays(edges, index, _read_only(edges["length_m"]),
+                     _read_only(edges["speed_m_s"]), _read_only(iri.loc[edges["edge_id"]]),
+                     np.zeros(len(edges), np.int64), _read_only(edges["grade"]), lanes,
+                     lane_edge, net), iri
+
+
+def _read_only(column: pd.Series) -> np.ndarray:
+    """A column as an array of its own, read-only: the same type whatever pandas' version
+    hands out (a compiled stage is compiled for one)."""
+    a = np.array(column, np.float64)
+    a.flags.writeable = False
+    return a
 
 
 def scenario_iri(s: Scenario, edges: pd.DataFrame, net_path: Path) -> pd.Series:

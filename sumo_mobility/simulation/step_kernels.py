@@ -1,9 +1,9 @@
 """The controller's per-vehicle arithmetic, compiled: stages 3–6 as a few loops.
 
 Why compiled: SUMO's step between two of ours evicts our code from this machine's caches,
-and every distinct numpy call pays for it again, about 11 µs each (``python
-bench/cold_after_step.py``: 16 small calls take 255 µs straight after SUMO's step and 58 µs
-when run again; on other arrays, with the code warm and the data cold, 96 µs).  Written
+and every distinct numpy call pays for it again, about 10 µs each (``python
+bench/cold_after_step.py``: 16 small calls take 187 µs straight after SUMO's step and 34 µs
+when run again; on other arrays, with the code warm and the data cold, 35 µs).  Written
 with numpy, the paper stage made about 50 numpy calls a step and the physical stage about 35
 (counted in the code these loops replace): at 1,000 vehicles, a large part of what the
 controller added beyond its calls into SUMO.  One compiled loop per stage pays it once.
@@ -269,12 +269,16 @@ def entering_speed_factors(rows, edge, sf_edge, speed_factor, sf_sent, v_max, mo
 
 
 def warm() -> None:
-    """Compile (or load from the cache) every kernel, on a one-vehicle fleet: a fork server
-    calls this before its first fork, so that no run pays for it."""
+    """Compile (or load from the cache) every kernel for the types a run passes it, on a
+    one-vehicle fleet: a fork server calls this before its first fork, so that no run pays
+    for it.  The network's per-edge arrays are read-only (``net_arrays``), a type of their
+    own to numba; ``tests/test_step_kernels.py`` checks that a run adds no signature."""
     i1, f1 = np.zeros(1, np.int64), np.zeros(1)
     z = np.zeros((1, 6))
+    net = np.ones(1)
+    net.flags.writeable = False  # as NetArrays holds its per-edge arrays
     paper_stage(i1, z, f1, f1.copy(), np.full(1, np.nan), f1.copy(), np.ones(1), np.ones(1),
-                i1, i1, f1.copy(), f1.copy(), np.ones(1), f1.copy(), i1, f1.copy(), f1.copy(),
+                i1, i1, f1.copy(), f1.copy(), net, net, i1, f1.copy(), f1.copy(),
                 np.zeros((1, 6, 6)), np.zeros((1, 6)), np.zeros(1), False, 1, True, 1.0, 1.0,
                 1.0, False, 1e-6, 1e-4, f1.copy())
     t = np.zeros((1, 1))
@@ -282,8 +286,8 @@ def warm() -> None:
                 f1.copy(), np.ones(1), np.ones(1), i1, 1, 1.0, 1.0, f1.copy(), f1.copy(),
                 f1.copy(), f1.copy(), f1.copy(), f1.copy(), f1.copy())
     entering_speed_factors(i1, i1, np.full(1, -1), np.ones(1), np.full(1, np.nan), np.ones(1),
-                           i1, np.ones(1), np.zeros((1, 1), np.bool_), t.copy() + 1, t + 1,
-                           t + 1, 1e-9)
+                           i1, net, np.zeros((1, 1), np.bool_), t.copy() + 1, t + 1, t + 1,
+                           1e-9)
     b1 = np.zeros(1, np.bool_)
     past_edge_end(f1, f1.copy(), b1, b1.copy())
     moved_on(i1, i1.copy(), i1.copy())
