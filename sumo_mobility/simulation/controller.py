@@ -587,10 +587,6 @@ class Controller:
         frac = min(max((target - odo0) / (odo1 - odo0), 0.0), 1.0)
         return t0 + frac * self.dt
 
-    def iri_under(self, edge: np.ndarray) -> np.ndarray:
-        """The IRI under each vehicle, by the index of its edge: the edge's [m/km]."""
-        return self.net.iri[edge]
-
     # -- 4.–6. pedal, model step, commands, by who drives ---------------------------------
     def control(self, speeds: np.ndarray, moved: np.ndarray) -> int:
         """Stages 4–6 over the fleet; returns the number of commands sent.
