@@ -12,7 +12,8 @@ from functools import lru_cache
 from importlib import metadata
 
 #: The distributions whose versions decide a result.
-PACKAGES = ("sumo-mobility", "eclipse-sumo", "libsumo", "sumolib", "numpy", "scipy", "pandas")
+PACKAGES = ("sumo-mobility", "eclipse-sumo", "libsumo", "sumolib", "numpy", "scipy", "pandas",
+            "numba")
 
 
 @lru_cache(maxsize=1)

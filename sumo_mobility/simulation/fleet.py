@@ -127,7 +127,7 @@ class Fleet:
         for dtype, names in _BLOCKS.items():  # each block's new rows in one conversion
             cols = [serial if name == _SERIAL else values[name] for name in names]
             blocks[dtype][:, n0:n1] = np.array(cols, dtype).reshape(len(names), k)
-        self._serial_of.update(zip(ids, range(s0, s0 + k)))
+        self._serial_of.update(zip(ids, serial))
         self.__dict__["_next_serial"] = s0 + k
         self.ids.extend(ids)
         self.__dict__["_n"] = n1
