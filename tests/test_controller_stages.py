@@ -181,7 +181,8 @@ def test_the_fleet_blocks_behave_as_plain_arrays():
             np.testing.assert_array_equal(getattr(f, c), ref[c])
         some = [ids_ref[i] for i in rng.choice(len(ids_ref), min(5, len(ids_ref)),
                                                replace=False)]
-        assert f.rows_of(some + ["not running"]).tolist() == [ids_ref.index(v) for v in some]
+        assert f.rows_of(some + ["not running"]).tolist() == sorted(ids_ref.index(v)
+                                                                   for v in some)
     f.odo += 1.0
     np.testing.assert_array_equal(f.odo, ref["odo"] + 1.0)
     f.odo = ref["odo"] * 2

@@ -241,10 +241,12 @@ def test_the_edge_tracking_loops_are_the_numpy_rules():
     r1 = route_index[poll] + rng.choice([-1, 0, 1, 2], poll.size)
     r1[rng.random(poll.size) < 0.1] = -1
     on_want = np.flatnonzero((r1 != route_index[poll]) & (r1 >= 0))
-    on = sk.moved_on(poll, r1, route_index)
+    on, rows, r1_on = sk.moved_on(poll, r1, route_index)
     np.testing.assert_array_equal(on, on_want)
+    np.testing.assert_array_equal(rows, poll[on_want])
+    np.testing.assert_array_equal(r1_on, r1[on_want])
 
-    rows, r1 = poll[on], r1[on]
+    r1 = r1_on
     edge, pos, lane_len = rng.integers(0, 50, on.size), rng.uniform(0, 5, on.size), \
         rng.uniform(5, 200, on.size)
     cols = {"route_index": route_index.copy(), "edge": rng.integers(0, 50, n),
@@ -255,16 +257,42 @@ def test_the_edge_tracking_loops_are_the_numpy_rules():
     want["route_index"][rows], want["edge"][rows] = r1, edge
     want["entry_odo"][rows], want["end_odo"][rows] = entry_want, entry_want + lane_len
     want["polling"][rows] = False
-    r0, entry = np.empty(rows.size, np.int64), np.empty(rows.size)
-    k = sk.enter_edges(rows, r1, edge, pos, lane_len, odo, corridors, cols["route_index"],
-                       cols["edge"], cols["entry_odo"], cols["end_odo"], cols["polling"], r0,
-                       entry)
+    k, r0, entry = sk.enter_edges(rows, r1, edge, pos, lane_len, odo, corridors,
+                                  cols["route_index"], cols["edge"], cols["entry_odo"],
+                                  cols["end_odo"], cols["polling"])
     for name in cols:
         np.testing.assert_array_equal(cols[name], want[name])
     np.testing.assert_array_equal(r0, r0_want)
     np.testing.assert_array_equal(entry, entry_want)
     np.testing.assert_array_equal(k, np.flatnonzero(corridors[rows]))
     assert 0 < k.size < rows.size
+
+
+@pytest.mark.parametrize("n_gone", [1, 3, 40, 1000])
+def test_the_arrival_loops_are_the_numpy_rules(n_gone):
+    """Stage 1's loops: the running count by mode drops by the arrivals' modes, the
+    arrivals with a corridor or a series are picked out in row order, and the fleet's
+    blocks lose the rows gone, the others keeping their order."""
+    rng = np.random.default_rng(n_gone)
+    n = 1000
+    mode, corridors, sampled = rng.integers(0, 3, n), rng.random(n) < 0.3, rng.random(n) < 0.1
+    rows = np.sort(rng.choice(n, n_gone, replace=False))
+    by_mode = np.bincount(mode, minlength=3)
+    want = by_mode - np.bincount(mode[rows], minlength=3)
+    exits, series = sk.leaving(rows, mode, corridors, sampled, by_mode)
+    np.testing.assert_array_equal(by_mode, want)
+    np.testing.assert_array_equal(exits, rows[corridors[rows]])
+    np.testing.assert_array_equal(series, rows[sampled[rows]])
+
+    cap = n + 7  # the blocks have spare rows beyond the fleet's
+    z, floats = rng.random((cap, 6)), rng.random((4, cap))
+    ints, bools = rng.integers(0, 99, (3, cap)), rng.random((2, cap)) < 0.5
+    keep = np.delete(np.arange(n), rows)
+    want = [z[keep], floats[:, keep], ints[:, keep], bools[:, keep]]
+    sk.compact_rows(z, floats, ints, bools, rows, n)
+    m = n - n_gone
+    for got, w in zip([z[:m], floats[:, :m], ints[:, :m], bools[:, :m]], want):
+        np.testing.assert_array_equal(got, w)
 
 
 WARM_CHECK = """

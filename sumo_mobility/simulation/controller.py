@@ -32,7 +32,6 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import fields
-from itertools import repeat
 
 import numpy as np
 import pandas as pd
@@ -137,7 +136,7 @@ class Controller:
                        for k in ("distance_m", "time_s", "wheel_J", "roughness_J", "fuel_l")}
         self._energy_flat = {k: a.reshape(-1) for k, a in self.energy.items()}  # views
         self.driven_by = dict.fromkeys(MODE_NAMES, 0)  # departures by who drives them
-        self.running_by_mode = [0, 0, 0]  # the fleet's vehicles by who drives them
+        self.running_by_mode = np.zeros(3, np.int64)  # the fleet's vehicles by who drives them
         self.record = False  # keep this step's commands for the observers
         self.sent: list[tuple[str, str, float]] = []  # (kind, vehicle, value) this step
         self.ballistic = False
@@ -157,6 +156,7 @@ class Controller:
         self._set_speed_factor = sumo_call(lib, "vehicle", "setSpeedFactor")
         self._route_rows: dict[tuple, np.ndarray] = {}  # a route's edges → their indices
         self._every_row = np.arange(0)  # a range, sliced for "all rows" as an index
+        self._edge_length = net.length.tolist()  # per edge [m], for Python's lookups
         # here, not at the top: numba's import takes most of a second, and only a run
         # needs the compiled stages (not `sumo-mobility iri show`, say)
         from . import step_kernels
@@ -194,8 +194,12 @@ class Controller:
         if self.s.controller and len(f):
             # new vehicles are commanded in the step they appear, from their depart speed
             n_new = len(f) - n_old
-            sent = self.control(np.concatenate([speeds, f.v_prev[n_old:]]),
-                                np.concatenate([moved, np.zeros(n_new)]))
+            if n_new:
+                speeds_all = np.concatenate([speeds, f.v_prev[n_old:]])
+                moved_all = np.concatenate([moved, np.zeros(n_new)])
+            else:  # most steps: no one departed, and no numpy call for it
+                speeds_all, moved_all = speeds, moved
+            sent = self.control(speeds_all, moved_all)
         f.v_prev[:n_old] = speeds
         return sent
 
@@ -405,13 +409,13 @@ class Controller:
     def arrivals(self, ids, t0: float) -> None:
         """Arrived vehicles leave the fleet; a corridor they left the network on is exited."""
         f = self.fleet
-        rows = np.sort(f.rows_of(ids))
-        for mode, n in enumerate(np.bincount(f.mode[rows], minlength=3).tolist()):
-            self.running_by_mode[mode] -= n
-        for i in rows[f.corridors[rows]].tolist():  # only a corridor's vehicle has exits
+        rows = f.rows_of(ids)
+        exits, series = self._kernels.leaving(rows, f.mode, f.corridors, f.sampled,
+                                              self.running_by_mode)
+        for i in exits.tolist():  # only a corridor's vehicle has exits
             self._exit_on_arrival(i, t0)
         if self.logger is not None:
-            for i in rows[f.sampled[rows]]:
+            for i in series.tolist():
                 self.logger.flush_series(f.ids[i])
         routes, route_corridors, types, trav = (self.routes, self.route_corridors, self.types,
                                                 self.trav)
@@ -468,21 +472,21 @@ class Controller:
         if poll.size:
             ids = list(map(f.ids.__getitem__, poll.tolist()))
             r1 = np.fromiter(map(self._get_route_index, ids), np.int64, poll.size)
-            on = self._kernels.moved_on(poll, r1, f.route_index)
+            on, rows, r1 = self._kernels.moved_on(poll, r1, f.route_index)
             if on.size:
-                rows, r1, ids = poll[on], r1[on], list(map(ids.__getitem__, on.tolist()))
+                ids = list(map(ids.__getitem__, on.tolist()))
                 lanes = list(map(self._get_lane_id, ids))
                 edge = self._edges_at(ids, r1.tolist())
                 # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
-                on_lane = np.fromiter(map(self.net.lane_edge.get, lanes, repeat(-2)), np.int64,
-                                      len(lanes))
-                stale = np.flatnonzero(on_lane != np.array(edge, np.int64)).tolist()
+                # (a handful of vehicles a step: Python's loop, not numpy's calls)
+                lane_edge = self.net.lane_edge
+                stale = [k for k, (lane, e) in enumerate(zip(lanes, edge))
+                         if lane_edge.get(lane, -2) != e]
                 if stale:
                     rows, r1, ids, lanes, edge = self._follow_replaced_routes(
                         rows, r1, ids, lanes, edge, stale)
                 if rows.size:
-                    self._routes_advanced(rows, r1, ids, lanes, np.array(edge, np.int64), t0,
-                                          odo0)
+                    self._routes_advanced(rows, r1, ids, lanes, edge, t0, odo0)
 
     def _edges_at(self, ids: list, r: list) -> list:
         """The edge index of each vehicle's route at route index ``r`` (-1 past its end)."""
@@ -546,7 +550,7 @@ class Controller:
         f.corridors[i] = bool(mine)
 
     def _routes_advanced(self, rows: np.ndarray, r1: np.ndarray, ids: list, lanes: list,
-                         edge: np.ndarray, t0: float, odo0: np.ndarray) -> None:
+                         edge: list, t0: float, odo0: np.ndarray) -> None:
         """The fronts of vehicles ``rows`` (``ids``, on ``lanes``) moved onto route edges
         ``r1`` (edge indices ``edge``) during the step ending now: where they entered their
         new edge and where they leave it."""
@@ -554,12 +558,12 @@ class Controller:
         n = len(ids)
         pos = np.fromiter(map(self._get_lane_position, ids), float, n)
         # the lane's length (an edge's lanes may differ), or the edge's for a lane unknown
-        lane_len = np.fromiter(map(net.lane_length.get, lanes, net.length[edge].tolist()),
-                               float, n)
-        r0, entry = np.empty(n, np.int64), np.empty(n)
-        for k in self._kernels.enter_edges(rows, r1, edge, pos, lane_len, f.odo, f.corridors,
-                                           f.route_index, f.edge, f.entry_odo, f.end_odo,
-                                           f.polling, r0, entry).tolist():
+        lane_len = np.fromiter(map(net.lane_length.get, lanes,
+                                   map(self._edge_length.__getitem__, edge)), float, n)
+        corridor_at, r0, entry = self._kernels.enter_edges(
+            rows, r1, np.array(edge, np.int64), pos, lane_len, f.odo, f.corridors,
+            f.route_index, f.edge, f.entry_odo, f.end_odo, f.polling)
+        for k in corridor_at.tolist():
             i = int(rows[k])
             self._corridor_events(i, ids[k], int(r0[k]), int(r1[k]), t0, odo0[i], entry[k],
                                   f.odo[i])

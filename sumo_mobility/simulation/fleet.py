@@ -5,7 +5,8 @@ arrays hold exactly the running vehicles and never grow over a long run.
 
 The columns live in a few preallocated blocks, one per dtype (the model states ``z`` in
 one of their own), that grow by doubling: a departure writes into the spare rows, an
-arrival compacts each block with one gather (the order of the rows is kept).  Each
+arrival compacts each block in place (one compiled loop, ``step_kernels.compact_rows``;
+the order of the rows is kept).  Each
 column, read as ``fleet.odo``, is a contiguous view of its block's first ``len(fleet)``
 entries; assigning to it (``fleet.odo = x``, ``fleet.odo += x``) writes into the block.
 A view read before an ``append`` or ``keep`` is stale after it (take a ``.copy()`` to keep
@@ -14,6 +15,7 @@ a snapshot).
 
 from __future__ import annotations
 
+from bisect import bisect_left
 from itertools import compress
 
 import numpy as np
@@ -48,8 +50,6 @@ COLUMNS = {
 #: the scalar columns of each block, in block order (``z`` has a block of its own)
 _BLOCKS = {dt: [k for k, (d, shape) in COLUMNS.items() if d is dt and shape == ()]
            for dt in (np.float64, np.int64, np.bool_)}
-_SERIAL = "_serial"  # departure order, internal: the rows are always sorted by it
-_BLOCKS[np.int64].append(_SERIAL)
 _INITIAL_CAPACITY = 64
 
 
@@ -61,7 +61,13 @@ class Fleet:
         d["_cap"] = 0
         d["_next_serial"] = 0
         d["_serial_of"] = {}  # vehicle id → its serial (departure order)
+        # the serial of each row: ascending, the rows keep departure order (a list, so
+        # that a step's few arrivals find their rows by bisection without numpy's calls)
+        d["_serials"] = []
         d["_blocks"] = {}
+        # here, not at the top: numba's import takes most of a second (step_kernels)
+        from . import step_kernels
+        d["_kernels"] = step_kernels
         self._allocate(_INITIAL_CAPACITY)
 
     # -- storage ---------------------------------------------------------------------------
@@ -123,21 +129,22 @@ class Fleet:
         blocks = self._blocks
         blocks["z"][n0:n1] = np.asarray(values["z"], np.float64).reshape(k, N_STATES)
         s0 = self._next_serial
-        serial = range(s0, s0 + k)
+        serial = list(range(s0, s0 + k))  # one int object each, in the dict and the list
         for dtype, names in _BLOCKS.items():  # each block's new rows in one conversion
-            cols = [serial if name == _SERIAL else values[name] for name in names]
-            blocks[dtype][:, n0:n1] = np.array(cols, dtype).reshape(len(names), k)
+            blocks[dtype][:, n0:n1] = np.array([values[name] for name in names],
+                                               dtype).reshape(len(names), k)
         self._serial_of.update(zip(ids, serial))
+        self._serials.extend(serial)
         self.__dict__["_next_serial"] = s0 + k
         self.ids.extend(ids)
         self.__dict__["_n"] = n1
         self._views()
 
     def rows_of(self, ids) -> np.ndarray:
-        """Row of each id (ids not in the fleet are skipped)."""
-        serial_of = self._serial_of
-        wanted = [serial_of[v] for v in ids if v in serial_of]
-        return np.searchsorted(self.__dict__[_SERIAL], np.array(wanted, np.int64))
+        """Rows of the ids, sorted (ids not in the fleet are skipped)."""
+        serial_of, serials = self._serial_of, self._serials
+        return np.array(sorted(bisect_left(serials, serial_of[v]) for v in ids
+                               if v in serial_of), np.int64)
 
     def keep(self, mask: np.ndarray) -> None:
         """Keep the rows where ``mask`` is true (in their order)."""
@@ -150,34 +157,21 @@ class Fleet:
             return
         n = self._n
         m = n - gone.size
-        ids, serial_of = self.ids, self._serial_of
-        if gone.size < 64:  # a step's arrivals: delete them from the list, last first
-            for i in gone[::-1].tolist():
+        ids, serial_of, serials = self.ids, self._serial_of, self._serials
+        if gone.size < 64:  # a step's arrivals: delete them from the lists, last first
+            for i in reversed(gone.tolist()):
                 del serial_of[ids[i]]
                 del ids[i]
+                del serials[i]
         else:
             mask = np.ones(n, bool)
             mask[gone] = False
             for vid in compress(ids, ~mask):
                 del serial_of[vid]
             ids[:] = compress(ids, mask)
-        if gone.size <= 16:  # a step's few arrivals: the runs between them slide down
-            starts = (gone + 1).tolist()
-            at = starts[0] - 1
-            for a, b in zip(starts, gone[1:].tolist() + [n]):
-                if b > a:
-                    for key, blk in self._blocks.items():
-                        if key == "z":
-                            blk[at:at + b - a] = blk[a:b]
-                        else:
-                            blk[:, at:at + b - a] = blk[:, a:b]
-                    at += b - a
-        else:
-            keep = np.delete(np.arange(n), gone)
-            for key, blk in self._blocks.items():
-                if key == "z":
-                    blk[:m] = blk[keep]
-                else:
-                    blk[:, :m] = blk[:, keep]
+            serials[:] = compress(serials, mask)
+        blocks = self._blocks
+        self._kernels.compact_rows(blocks["z"], blocks[np.float64], blocks[np.int64],
+                                   blocks[np.bool_], gone, n)
         self.__dict__["_n"] = m
         self._views()

@@ -87,25 +87,28 @@ def past_edge_end(odo, end_odo, polling, corridors):
 
 @njit(cache=True)
 def moved_on(poll, r1, route_index):
-    """The positions k among rows ``poll`` whose route index SUMO moved on to ``r1[k]``
-    (-1: SUMO knows no route index for it)."""
-    out = np.empty(poll.size, np.int64)
+    """Of rows ``poll``, whose route index SUMO gives as ``r1`` (-1: it knows none), those
+    it moved on: (their positions k in ``poll``, their rows, their new route indices)."""
+    at = np.empty(poll.size, np.int64)
     m = 0
     for k in range(poll.size):
         if r1[k] != route_index[poll[k]] and r1[k] >= 0:
-            out[m] = k
+            at[m] = k
             m += 1
-    return out[:m]
+    at = at[:m]
+    return at, poll[at], r1[at]
 
 
 @njit(cache=True)
 def enter_edges(rows, r1, edge, pos, lane_len, odo, corridors, route_index, edge_col,
-                entry_odo, end_odo, polling, r0_out, entry_out):
+                entry_odo, end_odo, polling):
     """Stage 3, the vehicles of ``rows`` whose fronts moved onto route index ``r1`` (edge
     ``edge``), ``pos`` into a lane ``lane_len`` long: where they entered it (odometer) and
-    where they leave it; polling ends.  Their route index before and entry into
-    ``r0_out`` and ``entry_out``; returns the positions whose route runs a corridor."""
+    where they leave it; polling ends.  Returns the positions whose route runs a corridor,
+    and the route index each left and the odometer where it entered its new edge."""
     with_corridor = np.empty(rows.size, np.int64)
+    r0_out = np.empty(rows.size, np.int64)
+    entry_out = np.empty(rows.size)
     m = 0
     for k in range(rows.size):
         i = rows[k]
@@ -120,7 +123,55 @@ def enter_edges(rows, r1, edge, pos, lane_len, odo, corridors, route_index, edge
         if corridors[i]:
             with_corridor[m] = k
             m += 1
-    return with_corridor[:m]
+    return with_corridor[:m], r0_out, entry_out
+
+
+@njit(cache=True)
+def leaving(rows, mode, corridors, sampled, by_mode):
+    """Stage 1, the arrivals at ``rows``: the running count of each mode drops
+    (``by_mode``, in place); returns the rows whose route runs a corridor (exits may be
+    due) and the rows that log a time series."""
+    with_corridor = np.empty(rows.size, np.int64)
+    with_series = np.empty(rows.size, np.int64)
+    m = s = 0
+    for i in rows:
+        by_mode[mode[i]] -= 1
+        if corridors[i]:
+            with_corridor[m] = i
+            m += 1
+        if sampled[i]:
+            with_series[s] = i
+            s += 1
+    return with_corridor[:m], with_series[:s]
+
+
+@njit(cache=True)
+def compact_rows(z, floats, ints, bools, gone, n):
+    """Drop rows ``gone`` (sorted, distinct) of the first ``n`` of the fleet's blocks in
+    place, the others sliding down in their order: ``z`` holds a row per vehicle, the
+    other blocks a column per vehicle."""
+    at, g = gone[0], 0
+    for i in range(gone[0], n):
+        if g < gone.size and gone[g] == i:
+            g += 1
+            continue
+        z[at, :] = z[i, :]
+        at += 1
+    _compact_columns(floats, gone, n)
+    _compact_columns(ints, gone, n)
+    _compact_columns(bools, gone, n)
+
+
+@njit(cache=True, inline="always")
+def _compact_columns(block, gone, n):
+    for c in range(block.shape[0]):
+        at, g = gone[0], 0
+        for i in range(gone[0], n):
+            if g < gone.size and gone[g] == i:
+                g += 1
+                continue
+            block[c, at] = block[c, i]
+            at += 1
 
 
 @njit(cache=True, inline="always")
@@ -289,7 +340,10 @@ def warm() -> None:
                            i1, net, np.zeros((1, 1), np.bool_), t.copy() + 1, t + 1, t + 1,
                            1e-9)
     b1 = np.zeros(1, np.bool_)
+    leaving(i1, i1.copy(), b1, b1.copy(), np.zeros(3, np.int64))
+    compact_rows(z, np.zeros((1, 1)), np.zeros((1, 1), np.int64), np.zeros((1, 1), np.bool_),
+                 i1.copy(), 1)
     past_edge_end(f1, f1.copy(), b1, b1.copy())
     moved_on(i1, i1.copy(), i1.copy())
     enter_edges(i1, i1.copy(), i1.copy(), f1.copy(), f1.copy(), f1.copy(), b1, i1.copy(),
-                i1.copy(), f1.copy(), f1.copy(), b1.copy(), i1.copy(), f1.copy())
+                i1.copy(), f1.copy(), f1.copy(), b1.copy())
