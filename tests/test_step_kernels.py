@@ -97,21 +97,21 @@ def test_the_paper_stage_is_the_model_layers(n_models, driver, ballistic, some_r
     want_z, want_pedal, engine, want_cmd, want_send = numpy_paper_stage(
         c, rows, bank, ff, iri, iri_level, driver, ballistic)
     ft_gain = rng.uniform(1, 3, n_models)
-    z, pedal, ft, cmd = c["z"].copy(), c["pedal"].copy(), np.zeros(n), np.empty(rows.size)
-    send = sk.paper_stage(
+    z, pedal, ft = c["z"].copy(), c["pedal"].copy(), np.zeros(n)
+    which, cmd = sk.paper_stage(
         rows, z, c["speeds"], c["odo"], c["v_sent"], c["v_prev"], c["v_max"],
         c["speed_factor"], c["edge"], c["model"], pedal, ft, c["net_speed"], iri, iri_level,
         ff, ft_gain, bank.phi, bank.gamma,
         bank.pedal_levels, bank._unit_grid, bank.iri_levels.size, driver, 200.0, 4000.0, DT,
-        ballistic, 1e-6, 1e-4, cmd)
+        ballistic, 1e-6, 1e-4)
     np.testing.assert_array_equal(z[rows], want_z)
     np.testing.assert_array_equal(pedal[rows], want_pedal)
     np.testing.assert_array_equal(ft[rows], ft_gain[c["model"][rows]] * engine)
-    np.testing.assert_array_equal(cmd, want_cmd)
-    np.testing.assert_array_equal(send, want_send)
+    np.testing.assert_array_equal(which, rows[want_send])
+    np.testing.assert_array_equal(cmd, want_cmd[want_send])
     others = np.setdiff1d(np.arange(n), rows)
     np.testing.assert_array_equal(z[others], c["z"][others])  # rows not asked: untouched
-    assert 0 < send.size < rows.size
+    assert 0 < which.size < rows.size
 
 
 def test_the_pedal_level_is_the_banks_nearest():

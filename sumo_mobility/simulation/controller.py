@@ -32,6 +32,7 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import fields
+from itertools import repeat
 
 import numpy as np
 import pandas as pd
@@ -67,8 +68,9 @@ SPEED_FACTOR_TOLERANCE = 1e-9
 #: very start: its traversal is flagged ``departed_inside`` [m].
 INSIDE_TOLERANCE_M = 1e-6
 #: the fleet's columns a departure fills, in the order ``Controller._depart_one`` gives them
-DEPARTURE_COLUMNS = ("mode", "model", "pedal", "pedal_const", "v_prev", "entry_odo", "end_odo",
-                     "v_max", "speed_factor", "route_index", "edge", "sampled", "corridors")
+DEPARTURE_COLUMNS = ("z", "mode", "model", "pedal", "pedal_const", "v_prev", "entry_odo",
+                     "end_odo", "v_max", "speed_factor", "route_index", "edge", "sampled",
+                     "corridors")
 #: distinct routes whose edge indices are kept for the next vehicle on them
 ROUTE_CACHE_SIZE = 20_000
 #: the driver-pedal mode's pedal levels are every newton from 0 to pedal.max_N [N]
@@ -184,8 +186,7 @@ class Controller:
         n_old = len(f)
         speeds = moved = np.empty(0)
         if n_old:
-            odo0 = f.odo.copy()
-            speeds, moved = self.sumo_speeds()
+            speeds, moved, odo0 = self.sumo_speeds()
             self.track_edges(t_state - dt, odo0)
         if departed:
             self.departures(departed, t_state)
@@ -328,18 +329,17 @@ class Controller:
         n = len(ids)
         if not n:
             return
-        z = np.zeros((n, N_STATES))
-        # each vehicle's values as a row, then each column made an array at once
-        cols = dict(zip(DEPARTURE_COLUMNS, zip(*[self._depart_one(i, vid, t_state, z)
-                                                 for i, vid in enumerate(ids)])))
-        z[:, SPEED] = cols["v_prev"]
-        self.fleet.append(list(ids), z=z, v_sent=np.full(n, np.nan), odo=np.zeros(n),
-                          polling=np.zeros(n, bool), ft=np.zeros(n), sf_sent=np.full(n, np.nan),
-                          sf_edge=np.full(n, -1), **cols)
+        # each vehicle's values as a row, then each column a sequence (the fleet makes each
+        # of its blocks' new rows in one conversion: a departure step makes few numpy calls)
+        cols = dict(zip(DEPARTURE_COLUMNS, zip(*map(self._depart_one, ids,
+                                                    repeat(t_state, n)))))
+        none, zero = [np.nan] * n, [0.0] * n
+        self.fleet.append(list(ids), v_sent=none, odo=zero, polling=[False] * n, ft=zero,
+                          sf_sent=none, sf_edge=[-1] * n, **cols)
 
-    def _depart_one(self, i: int, vid: str, t_state: float, z: np.ndarray) -> tuple:
-        """A departed vehicle's values of :data:`DEPARTURE_COLUMNS` (its chain's steady
-        state written into row ``i`` of ``z``, where it enters moving)."""
+    def _depart_one(self, vid: str, t_state: float) -> tuple:
+        """A departed vehicle's values of :data:`DEPARTURE_COLUMNS` (its model state: at
+        rest, or the chain's steady state where it enters moving)."""
         net = self.net
         type_id, get_route, route_index, lane_position, get_speed, lane_id, speed_factor = \
             self._departing
@@ -355,19 +355,21 @@ class Controller:
         lane_len = net.lane_length.get(lane_id(vid), net.length[ridx[ri]])
         self.driven_by[MODE_NAMES[mode]] += 1
         self.running_by_mode[mode] += 1
+        z = [0.0] * N_STATES  # the model's state (mobility.STATES): at rest, at SUMO's speed
+        z[SPEED] = speed
         if mode == PAPER and speed > 0:  # entering moving, the engine is already loaded
             steady = self._steady.get((model, pedal))
             if steady is None:
-                steady = self._steady[model, pedal] = chain_steady_state(self.models[model],
-                                                                         pedal)
-            z[i, :3] = steady
+                steady = self._steady[model, pedal] = list(map(
+                    float, chain_steady_state(self.models[model], pedal)))
+            z[:3] = steady
         mine = self._corridors_of(vid, route, ri, pos, t_state, vtype,
                                   pedal if mode == PAPER else None, vclass)
         self.route_corridors[vid] = mine
         if mode == PAPER:
             self._set_speed_mode(vid, SPEED_MODE)
         sampled = self.logger is not None and self.logger.wants_series(vid)
-        return (mode, model, pedal if mode == PAPER else np.nan, pedal, speed, -pos,
+        return (z, mode, model, pedal if mode == PAPER else np.nan, pedal, speed, -pos,
                 lane_len - pos, vmax, speed_factor(vid), ri, ridx[ri], sampled, bool(mine))
 
     def _route_edges(self, vid: str, route: tuple) -> np.ndarray:
@@ -446,14 +448,14 @@ class Controller:
                 self.trav.exit(vid, ci, t0 + min(max(frac, 0.0), 1.0) * self.dt, f.end_odo[i])
 
     # -- 2. SUMO's speeds ----------------------------------------------------------------
-    def sumo_speeds(self) -> tuple[np.ndarray, np.ndarray]:
-        """Each running vehicle's speed after SUMO's step [m/s] and the distance it moved
-        [m] (SUMO's own position update); the odometers advance by it."""
+    def sumo_speeds(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each running vehicle's speed after SUMO's step [m/s], the distance it moved [m]
+        (SUMO's own position update) and its odometer before [m]; the odometers advance by
+        it (one compiled loop, ``step_kernels.odometers``)."""
         f = self.fleet
         speeds = np.fromiter(map(self._get_speed, f.ids), float, len(f))
-        moved = (0.5 * (speeds + f.v_prev) if self.ballistic else speeds) * self.dt
-        f.odo += moved
-        return speeds, moved
+        moved, odo0 = self._kernels.odometers(speeds, f.v_prev, f.odo, self.dt, self.ballistic)
+        return speeds, moved, odo0
 
     # -- 3. the edge, and the IRI, under each vehicle -------------------------------------
     def track_edges(self, t0: float, odo0: np.ndarray) -> None:
@@ -625,14 +627,12 @@ class Controller:
         exact step of the model, the speed command.  Returns (the rows whose command
         changed, their commands [m/s])."""
         f, s, bank, net = self.fleet, self.s, self.bank, self.net
-        cmd = np.empty(rows.size)
-        send = self._kernels.paper_stage(
+        return self._kernels.paper_stage(
             rows, f.z, speeds, f.odo, f.v_sent, f.v_prev, f.v_max, f.speed_factor, f.edge,
             f.model, f.pedal, f.ft, net.speed, net.iri, net.iri_level, self.ff, self.ft_gain,
             bank.phi, bank.gamma, bank.pedal_levels, bank._unit_grid, bank.iri_levels.size,
             s.pedal_mode == "driver", s.driver_gain_N_per_m_s, s.pedal_max_N, self.dt,
-            self.ballistic, HELD_TOLERANCE_M_S, COMMAND_TOLERANCE_M_S, cmd)
-        return rows[send], cmd[send]
+            self.ballistic, HELD_TOLERANCE_M_S, COMMAND_TOLERANCE_M_S)
 
     def send_speeds(self, which: np.ndarray, cmd: np.ndarray) -> int:
         """``setSpeed`` to the vehicles of rows ``which`` (it persists in SUMO)."""

@@ -127,12 +127,12 @@ class Fleet:
         if n1 > self._cap:
             self._allocate(max(2 * self._cap, n1))
         blocks = self._blocks
-        blocks["z"][n0:n1] = np.asarray(values["z"], np.float64).reshape(k, N_STATES)
+        # each block's new rows in one conversion, from arrays or sequences of k values
+        blocks["z"][n0:n1] = values["z"]
+        for dtype, names in _BLOCKS.items():
+            blocks[dtype][:, n0:n1] = [values[name] for name in names]
         s0 = self._next_serial
         serial = list(range(s0, s0 + k))  # one int object each, in the dict and the list
-        for dtype, names in _BLOCKS.items():  # each block's new rows in one conversion
-            blocks[dtype][:, n0:n1] = np.array([values[name] for name in names],
-                                               dtype).reshape(len(names), k)
         self._serial_of.update(zip(ids, serial))
         self._serials.extend(serial)
         self.__dict__["_next_serial"] = s0 + k

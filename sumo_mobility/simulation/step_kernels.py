@@ -65,6 +65,22 @@ def nearest_level(levels, unit_grid, x):
 
 
 @njit(cache=True)
+def odometers(speeds, v_prev, odo, dt, ballistic):
+    """Stage 2: each vehicle's distance over the step SUMO made (its own position update:
+    the speed after it, or the mean of the speeds either side under ballistic update) [m];
+    the odometers advance by it.  Returns (the distances, the odometers before)."""
+    n = speeds.size
+    moved = np.empty(n)
+    odo0 = np.empty(n)
+    for i in range(n):
+        d = (0.5 * (speeds[i] + v_prev[i]) if ballistic else speeds[i]) * dt
+        moved[i] = d
+        odo0[i] = odo[i]
+        odo[i] = odo[i] + d
+    return moved, odo0
+
+
+@njit(cache=True)
 def past_edge_end(odo, end_odo, polling, corridors):
     """Stage 3, first look: the rows whose odometer is past their edge's end (their next
     edge is asked of SUMO), and of those that just got there the ones whose route runs a
@@ -214,16 +230,17 @@ def speed_command(dx, v, dt, ballistic):
 def paper_stage(rows, z, speeds, odo, v_sent, v_prev, v_max, speed_factor, edge, model,
                 pedal_col, ft_col, net_speed, net_iri, iri_level, ff, ft_gain, phi, gamma,
                 pedal_levels, unit_grid, n_iri, driver, gain_N_per_m_s, max_N, dt, ballistic,
-                held_tol, cmd_tol, cmd_out):
+                held_tol, cmd_tol):
     """Stages 4–6 of the paper's readings for fleet rows ``rows``: SUMO's speed where it
     held a vehicle, the pedal (the driver's, or the type's constant one, on the bank's
     levels), one exact model step, the speed command.
 
-    Writes the fleet's ``z``, ``pedal_col`` and ``ft_col`` rows and ``cmd_out[k]``, the
-    command of ``rows[k]``; returns the positions k whose command changed (to be sent).
+    Writes the fleet's ``z``, ``pedal_col`` and ``ft_col`` rows; returns the rows whose
+    command changed (to be sent) and their commands [m/s].
     """
     n = rows.size
     send = np.empty(n, np.int64)
+    cmds = np.empty(n)
     n_send = 0
     zk = np.empty(6)
     npd = pedal_levels.size
@@ -247,11 +264,11 @@ def paper_stage(rows, z, speeds, odo, v_sent, v_prev, v_max, speed_factor, edge,
         pedal_col[i] = pedal
         ft_col[i] = ft_gain[m] * z[i, _ENGINE]
         cmd = speed_command(z[i, _POS] - zk[_POS], v, dt, ballistic)
-        cmd_out[k] = cmd
         if not abs(cmd - v_sent[i]) <= cmd_tol:  # a NaN (none sent yet) sends
-            send[n_send] = k
+            send[n_send] = i
+            cmds[n_send] = cmd
             n_send += 1
-    return send[:n_send]
+    return send[:n_send], cmds[:n_send]
 
 
 @njit(cache=True)
@@ -331,7 +348,7 @@ def warm() -> None:
     paper_stage(i1, z, f1, f1.copy(), np.full(1, np.nan), f1.copy(), np.ones(1), np.ones(1),
                 i1, i1, f1.copy(), f1.copy(), net, net, i1, f1.copy(), f1.copy(),
                 np.zeros((1, 6, 6)), np.zeros((1, 6)), np.zeros(1), False, 1, True, 1.0, 1.0,
-                1.0, False, 1e-6, 1e-4, f1.copy())
+                1.0, False, 1e-6, 1e-4)
     t = np.zeros((1, 1))
     book_energy(i1, f1, f1.copy(), f1.copy(), i1, i1, t, t.copy(), t.copy(), np.ones(1), f1,
                 f1.copy(), np.ones(1), np.ones(1), i1, 1, 1.0, 1.0, f1.copy(), f1.copy(),
@@ -340,6 +357,7 @@ def warm() -> None:
                            i1, net, np.zeros((1, 1), np.bool_), t.copy() + 1, t + 1, t + 1,
                            1e-9)
     b1 = np.zeros(1, np.bool_)
+    odometers(f1, f1.copy(), f1.copy(), 1.0, False)
     leaving(i1, i1.copy(), b1, b1.copy(), np.zeros(3, np.int64))
     compact_rows(z, np.zeros((1, 1)), np.zeros((1, 1), np.int64), np.zeros((1, 1), np.bool_),
                  i1.copy(), 1)
