@@ -238,6 +238,8 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
     f = ctl.fleet
     own = f.nbytes() if hasattr(f, "nbytes") else sum(a.nbytes for a in f.cols.values())
     own += sum(r.nbytes for r in ctl.routes.values())
+    # the same routes as tuples (shared by a route's vehicles, counted for each of them)
+    own += sum(sys.getsizeof(t) for t in getattr(ctl, "route_tuples", {}).values())
     n_now = len(f)
     session.close()
     per_vs = 1e6 / running

@@ -112,6 +112,7 @@ class Controller:
         self.dt = s.step_length_s
         self.fleet = Fleet()
         self.routes: dict[str, np.ndarray] = {}
+        self.route_tuples: dict[str, tuple] = {}  # the same, as Python ints (fast lookups)
         self.route_corridors: dict[str, list] = {}
         self.types: dict[str, str] = {}
         self.type_info: dict[str, tuple] = {}
@@ -350,7 +351,6 @@ class Controller:
         ri = route_index(vid)
         pos = lane_position(vid)
         speed = get_speed(vid)
-        self.routes[vid] = ridx
         self.types[vid] = vtype
         lane_len = net.lane_length.get(lane_id(vid), net.length[ridx[ri]])
         self.driven_by[MODE_NAMES[mode]] += 1
@@ -374,9 +374,10 @@ class Controller:
 
     def _route_edges(self, vid: str, route: tuple) -> np.ndarray:
         """The edge indices of a route (SUMO's edge ids), shared by the vehicles that
-        drive the same one (a flow's); read-only."""
-        ridx = self._route_rows.get(route)
-        if ridx is None:
+        drive the same one (a flow's); read-only.  Vehicle ``vid`` drives it from now on
+        (its ``routes`` and ``route_tuples``)."""
+        known = self._route_rows.get(route)
+        if known is None:
             try:
                 ridx = np.fromiter(map(self.net.index.__getitem__, route), np.int64,
                                    len(route))
@@ -386,8 +387,9 @@ class Controller:
             ridx.flags.writeable = False
             if len(self._route_rows) >= ROUTE_CACHE_SIZE:  # rerouted runs: stay bounded
                 self._route_rows.clear()
-            self._route_rows[route] = ridx
-        return ridx
+            known = self._route_rows[route] = (ridx, tuple(ridx.tolist()))
+        self.routes[vid], self.route_tuples[vid] = known
+        return known[0]
 
     def _corridors_of(self, vid, route, ri, pos, t_state, vtype, paper_pedal, vclass) -> list:
         """(corridor, first and last route index) of each corridor the route runs; one it
@@ -421,8 +423,10 @@ class Controller:
                 self.logger.flush_series(f.ids[i])
         routes, route_corridors, types, trav = (self.routes, self.route_corridors, self.types,
                                                 self.trav)
+        tuples = self.route_tuples
         for vid in ids:
             routes.pop(vid, None)
+            tuples.pop(vid, None)
             types.pop(vid, None)
             if route_corridors.pop(vid, None):  # no corridor, no traversal to abandon
                 trav.abandon(vid)
@@ -481,10 +485,9 @@ class Controller:
                 edge = self._edges_at(ids, r1.tolist())
                 # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
                 # (a handful of vehicles a step: Python's loop, not numpy's calls)
-                lane_edge = self.net.lane_edge
-                stale = [k for k, (lane, e) in enumerate(zip(lanes, edge))
-                         if lane_edge.get(lane, -2) != e]
-                if stale:
+                on_lane = list(map(self.net.lane_edge.get, lanes, repeat(-2)))
+                if on_lane != edge:
+                    stale = [k for k, (a, b) in enumerate(zip(on_lane, edge)) if a != b]
                     rows, r1, ids, lanes, edge = self._follow_replaced_routes(
                         rows, r1, ids, lanes, edge, stale)
                 if rows.size:
@@ -492,11 +495,11 @@ class Controller:
 
     def _edges_at(self, ids: list, r: list) -> list:
         """The edge index of each vehicle's route at route index ``r`` (-1 past its end)."""
-        routes = self.routes
+        routes = self.route_tuples
         try:
-            return list(map(np.ndarray.item, map(routes.__getitem__, ids), r))
+            return list(map(tuple.__getitem__, map(routes.__getitem__, ids), r))
         except IndexError:  # an index past the end of a route known: SUMO replaced it
-            return [routes[v].item(k) if k < len(routes[v]) else -1 for v, k in zip(ids, r)]
+            return [routes[v][k] if k < len(routes[v]) else -1 for v, k in zip(ids, r)]
 
     def _follow_replaced_routes(self, rows, r1, ids, lanes, edge, stale) -> tuple:
         """Vehicles ``rows`` (``ids``, on ``lanes``), whose route index changed to ``r1``,
@@ -529,7 +532,6 @@ class Controller:
         # one (setRoute): the last edge known is the last match at or before r1
         match = np.flatnonzero(ridx[:r1 + 1] == f.edge[i])
         r0 = int(match[-1]) if match.size else max(r1 - 1, 0)
-        self.routes[vid] = ridx
         f.route_index[i] = r0
         mine, trav = {}, self.trav
         for ci, c in enumerate(self.corridors):

@@ -164,30 +164,34 @@ def leaving(rows, mode, corridors, sampled, by_mode):
 @njit(cache=True)
 def compact_rows(z, floats, ints, bools, gone, n):
     """Drop rows ``gone`` (sorted, distinct) of the first ``n`` of the fleet's blocks in
-    place, the others sliding down in their order: ``z`` holds a row per vehicle, the
-    other blocks a column per vehicle."""
-    at, g = gone[0], 0
-    for i in range(gone[0], n):
-        if g < gone.size and gone[g] == i:
-            g += 1
-            continue
-        z[at, :] = z[i, :]
-        at += 1
-    _compact_columns(floats, gone, n)
-    _compact_columns(ints, gone, n)
-    _compact_columns(bools, gone, n)
+    place, the runs of rows between them sliding down in their order: ``z`` holds a row per
+    vehicle, the other blocks a column per vehicle."""
+    at = gone[0]
+    for g in range(gone.size):
+        a = gone[g] + 1
+        b = gone[g + 1] if g + 1 < gone.size else n
+        if b > a:
+            _slide_rows(z, a, b, at)
+            _slide_columns(floats, a, b, at)
+            _slide_columns(ints, a, b, at)
+            _slide_columns(bools, a, b, at)
+            at += b - a
 
 
 @njit(cache=True, inline="always")
-def _compact_columns(block, gone, n):
+def _slide_rows(block, a, b, at):
+    """Rows a..b-1 of ``block`` to at.. (at <= a: forward, so an overlap is safe)."""
+    for i in range(b - a):
+        for j in range(block.shape[1]):
+            block[at + i, j] = block[a + i, j]
+
+
+@njit(cache=True, inline="always")
+def _slide_columns(block, a, b, at):
+    """Columns a..b-1 of ``block`` to at.. (at <= a: forward, so an overlap is safe)."""
     for c in range(block.shape[0]):
-        at, g = gone[0], 0
-        for i in range(gone[0], n):
-            if g < gone.size and gone[g] == i:
-                g += 1
-                continue
-            block[c, at] = block[c, i]
-            at += 1
+        for i in range(b - a):
+            block[c, at + i] = block[c, a + i]
 
 
 @njit(cache=True, inline="always")
