@@ -333,4 +333,7 @@ def test_warm_compiles_every_signature_a_run_uses():
     assert out.returncode == 0, out.stderr
     warm, after = json.loads(out.stdout.strip().splitlines()[-1])
     assert after == warm
-    assert warm["paper_stage"] == warm["book_energy"] == warm["past_edge_end"] == 1
+    called = ("paper_stage", "book_energy", "entering_speed_factors", "odometers",
+              "past_edge_end", "moved_on", "enter_edges", "leaving", "compact_rows")
+    assert [warm[n] for n in called] == [1] * len(called)
+    assert max(warm.values()) == 1
