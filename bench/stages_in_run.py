@@ -1,10 +1,10 @@
-"""Arrivals' bookkeeping inside one run: the numpy way it was against the way it is now.
+"""Stages 1 and 2 inside one run: the numpy way they were against the compiled way now.
 
 A diagnostic for issue 15, with no target.  Between fresh processes this machine's speed
 swings by a fifth, more than one stage's change.  This script compares inside one
 simulation instead: it steps a saved bench grid with the controller and, step by step,
-alternates two ways of doing the same bookkeeping for the step's arrivals, which leave the
-fleet in the same state either way (every other step does both, untimed, and checks that):
+alternates two ways of doing the same work, which leave the fleet in the same state either
+way (every other step does both, untimed, and checks that):
 
     rows       the arrivals' rows: ``searchsorted`` of their departure serials in the
                fleet's serial column and a sort (before), against bisection of a Python
@@ -12,13 +12,16 @@ fleet in the same state either way (every other step does both, untimed, and che
     compaction the fleet's blocks lose the arrivals' rows: a numpy slice assignment per run
                of rows and block (before), against one compiled loop
                (``step_kernels.compact_rows``, ``Fleet.drop`` now)
+    odometers  each vehicle's distance over SUMO's step and the odometers advanced by it,
+               their values before kept: three numpy calls (before), against one compiled
+               loop (``step_kernels.odometers``, ``Controller.sumo_speeds`` now)
 
 Each is timed just after SUMO's step, where the controller meets it.  Prints the median
 over the steps of each way [µs per step] and their ratio.
 
 Needs the grids that ``controller_overhead.py --state-dir DIR`` saves.
 
-Run: python bench/arrivals_in_run.py --state-dir /tmp/ctrl_bench_states [--size 1000]
+Run: python bench/stages_in_run.py --state-dir /tmp/ctrl_bench_states [--size 1000]
 """
 
 from __future__ import annotations
@@ -56,6 +59,14 @@ def slide_before(blocks: dict, gone: np.ndarray, n: int) -> None:
             at += b - a
 
 
+def odometers_before(speeds, v_prev, odo, dt, ballistic):
+    """The distances and the odometers before, as found before (``odo`` advanced in place)."""
+    odo0 = odo.copy()
+    moved = (0.5 * (speeds + v_prev) if ballistic else speeds) * dt
+    odo += moved
+    return moved, odo0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--state-dir", type=Path, required=True)
@@ -64,16 +75,34 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=240)
     a = ap.parse_args(argv)
     from sumo_mobility import simulation
+    from sumo_mobility.simulation import controller as controller_mod
     from sumo_mobility.simulation import fleet as fleet_mod
 
     cfg = a.state_dir / f"g{a.size}"
     session = simulation.Session(co._scenario(cfg, a.preset, cfg / "state.xml.gz", 3000), None,
                                  write=False)
     pc = time.perf_counter
-    times: dict = {k: [] for k in ("rows before", "rows now", "compaction before",
-                                   "compaction now")}
+    times: dict = {f"{what} {way}": [] for what in ("rows", "compaction", "odometers")
+                   for way in ("before", "now")}
     way = ["now"]
     real_rows_of, real_drop = fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop
+    real_speeds = controller_mod.Controller.sumo_speeds
+
+    def sumo_speeds(self):
+        f = self.fleet
+        speeds = np.fromiter(map(self._get_speed, f.ids), float, len(f))
+        args = (speeds, f.v_prev, f.odo, self.dt, self.ballistic)
+        if way[0] == "check":
+            odo = f.odo.copy()
+            moved, odo0 = self._kernels.odometers(*args)
+            want = odometers_before(speeds, f.v_prev, odo, self.dt, self.ballistic)
+            if not all(map(np.array_equal, (moved, odo0, f.odo), (*want, odo))):
+                raise SystemExit("the two ways give different odometers")
+            return speeds, moved, odo0
+        t0 = pc()
+        moved, odo0 = (odometers_before if way[0] == "before" else self._kernels.odometers)(*args)
+        times[f"odometers {way[0]}"].append(pc() - t0)
+        return speeds, moved, odo0
 
     def rows_of(self, ids):
         if way[0] == "check":
@@ -126,17 +155,19 @@ def main(argv=None) -> int:
     for _ in range(4):  # settle (and load the compiled loops)
         session.step()
     fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop = rows_of, drop
+    controller_mod.Controller.sumo_speeds = sumo_speeds
     try:
         for k in range(a.steps):  # before, check, now, check, …
             way[0] = ("before", "check", "now", "check")[k % 4]
             session.step()
     finally:
         fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop = real_rows_of, real_drop
+        controller_mod.Controller.sumo_speeds = real_speeds
         session.close()
     print(f"{a.size} vehicles, {a.preset}, {a.steps} steps (a quarter each way, timed; half "
           f"checked); just after SUMO's step, "
           f"median µs per step [min–max]:")
-    for what in ("rows", "compaction"):
+    for what in ("rows", "compaction", "odometers"):
         b, n = times[f"{what} before"], times[f"{what} now"]
         print(f"  {what:10s} before {statistics.median(b) * 1e6:7.1f} [{min(b) * 1e6:.1f}–"
               f"{max(b) * 1e6:.1f}] ({len(b)} steps), now {statistics.median(n) * 1e6:7.1f} "
