@@ -25,7 +25,7 @@ physics say so).
 
 Stages 4–6 run as compiled loops over the vehicles (:mod:`.step_kernels`, one per mode, each
 stage a function of its own there), with the arithmetic of the model layer's functions in
-the same order, and so does stage 3's arithmetic; the calls into SUMO stay here.
+the same order, and so does the arithmetic of stages 1–3; the calls into SUMO stay here.
 """
 
 from __future__ import annotations

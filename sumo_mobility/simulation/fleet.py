@@ -5,12 +5,11 @@ arrays hold exactly the running vehicles and never grow over a long run.
 
 The columns live in a few preallocated blocks, one per dtype (the model states ``z`` in
 one of their own), that grow by doubling: a departure writes into the spare rows, an
-arrival compacts each block in place (one compiled loop, ``step_kernels.compact_rows``;
-the order of the rows is kept).  Each
-column, read as ``fleet.odo``, is a contiguous view of its block's first ``len(fleet)``
-entries; assigning to it (``fleet.odo = x``, ``fleet.odo += x``) writes into the block.
-A view read before an ``append`` or ``keep`` is stale after it (take a ``.copy()`` to keep
-a snapshot).
+arrival compacts the blocks in place (one compiled loop, ``step_kernels.compact_rows``; the
+order of the rows is kept).  Each column, read as ``fleet.odo``, is a contiguous view of
+its block's first ``len(fleet)`` entries; assigning to it (``fleet.odo = x``,
+``fleet.odo += x``) writes into the block.  A view read before an ``append`` or ``keep`` is
+stale after it (take a ``.copy()`` to keep a snapshot).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The controller's per-vehicle arithmetic, compiled: stages 3–6 as a few loops.
+"""The controller's per-vehicle arithmetic, compiled: stages 1–6 as a few loops.
 
 Why compiled: SUMO's step between two of ours evicts our code from this machine's caches,
 and every distinct numpy call pays for it again, about 10 µs each (``python
@@ -7,8 +7,10 @@ when run again; on other arrays, with the code warm and the data cold, 35 µs). 
 with numpy, the paper stage made about 50 numpy calls a step and the physical stage about 35
 (counted in the code these loops replace): at 1,000 vehicles, a large part of what the
 controller added beyond its calls into SUMO.  One compiled loop per stage pays it once.
-Stage 3 (the edge under each vehicle) keeps its calls into SUMO in Python, between three
-small loops: who is past its edge's end, whose route index moved on, where they entered.
+Stage 1 has two loops (the arrivals leave the counts, the fleet's blocks close the gaps),
+stage 2 one (the odometers).  Stage 3 (the edge under each vehicle) keeps its calls into
+SUMO in Python, between three small loops: who is past its edge's end, whose route index
+moved on, where they entered.
 
 Each kernel does exactly the arithmetic of the numpy functions it replaces, in the same
 order (so the same values, bit for bit; ``tests/test_step_kernels.py`` checks each against
