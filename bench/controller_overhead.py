@@ -237,9 +237,10 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
     timed_steps = (k + 1) // 2
     f = ctl.fleet
     own = f.nbytes() if hasattr(f, "nbytes") else sum(a.nbytes for a in f.cols.values())
-    own += sum(r.nbytes for r in ctl.routes.values())
-    # the same routes as tuples (shared by a route's vehicles, counted for each of them)
-    own += sum(sys.getsizeof(t) for t in getattr(ctl, "route_tuples", {}).values())
+    # each vehicle's route: a tuple of edge indices now, an array before (shared by a
+    # route's vehicles, counted for each of them)
+    own += sum(r.nbytes if hasattr(r, "nbytes") else sys.getsizeof(r)
+               for r in ctl.routes.values())
     n_now = len(f)
     session.close()
     per_vs = 1e6 / running

@@ -84,16 +84,17 @@ def test_a_vehicle_leaves_its_edge_at_the_end_of_the_lane_it_entered_on(tmp_path
 
 
 def test_vehicles_on_one_route_share_its_edge_indices(tmp_path, monkeypatch):
-    """A route's edge indices are worked out once and shared, read-only; the cache of them
-    stays within its bound; a route edge the network lacks is an error naming both."""
+    """A route's edge indices are worked out once and shared, immutable (a tuple); the
+    cache of them stays within its bound; a route edge the network lacks is an error
+    naming both."""
     session = simulation.Session(_uneven_lanes_scenario(tmp_path, "physical"), None,
                                  write=False)
     session.prepare()
     ctl = session.ctl
     a = ctl._route_edges("v1", ("ab", "bc"))
     assert ctl._route_edges("v2", ("ab", "bc")) is a
-    assert a.tolist() == [session.net.index["ab"], session.net.index["bc"]]
-    assert not a.flags.writeable
+    assert a == (session.net.index["ab"], session.net.index["bc"])
+    assert isinstance(a, tuple) and ctl.routes["v2"] is a
     monkeypatch.setattr(ctl_mod, "ROUTE_CACHE_SIZE", 2)
     for route in [("ab",), ("bc",), ("ab", "bc"), ("bc",)]:
         ctl._route_edges("v", route)

@@ -111,8 +111,9 @@ class Controller:
         self.s, self.lib, self.net, self.corridors, self.trav = s, lib, net, comp, log_
         self.dt = s.step_length_s
         self.fleet = Fleet()
-        self.routes: dict[str, np.ndarray] = {}
-        self.route_tuples: dict[str, tuple] = {}  # the same, as Python ints (fast lookups)
+        #: each vehicle's route as edge indices (Python ints: a step looks up a few, and
+        #: a tuple's lookup costs less than numpy's; shared by a route's vehicles)
+        self.routes: dict[str, tuple] = {}
         self.route_corridors: dict[str, list] = {}
         self.types: dict[str, str] = {}
         self.type_info: dict[str, tuple] = {}
@@ -157,7 +158,7 @@ class Controller:
             "getLaneID", "getSpeedFactor"))
         self._set_speed_mode = sumo_call(lib, "vehicle", "setSpeedMode")
         self._set_speed_factor = sumo_call(lib, "vehicle", "setSpeedFactor")
-        self._route_rows: dict[tuple, np.ndarray] = {}  # a route's edges → their indices
+        self._route_rows: dict[tuple, tuple] = {}  # a route's edges → their indices
         self._every_row = np.arange(0)  # a range, sliced for "all rows" as an index
         self._edge_length = net.length.tolist()  # per edge [m], for Python's lookups
         # here, not at the top: numba's import takes most of a second, and only a run
@@ -372,24 +373,21 @@ class Controller:
         return (z, mode, model, pedal if mode == PAPER else np.nan, pedal, speed, -pos,
                 lane_len - pos, vmax, speed_factor(vid), ri, ridx[ri], sampled, bool(mine))
 
-    def _route_edges(self, vid: str, route: tuple) -> np.ndarray:
+    def _route_edges(self, vid: str, route: tuple) -> tuple:
         """The edge indices of a route (SUMO's edge ids), shared by the vehicles that
-        drive the same one (a flow's); read-only.  Vehicle ``vid`` drives it from now on
-        (its ``routes`` and ``route_tuples``)."""
-        known = self._route_rows.get(route)
-        if known is None:
+        drive the same one (a flow's); vehicle ``vid`` drives it from now on."""
+        ridx = self._route_rows.get(route)
+        if ridx is None:
             try:
-                ridx = np.fromiter(map(self.net.index.__getitem__, route), np.int64,
-                                   len(route))
+                ridx = tuple(map(self.net.index.__getitem__, route))
             except KeyError as exc:
                 raise SimulationError(f"vehicle {vid!r}: route edge {exc} not in the "
                                       f"network") from None
-            ridx.flags.writeable = False
             if len(self._route_rows) >= ROUTE_CACHE_SIZE:  # rerouted runs: stay bounded
                 self._route_rows.clear()
-            known = self._route_rows[route] = (ridx, tuple(ridx.tolist()))
-        self.routes[vid], self.route_tuples[vid] = known
-        return known[0]
+            self._route_rows[route] = ridx
+        self.routes[vid] = ridx
+        return ridx
 
     def _corridors_of(self, vid, route, ri, pos, t_state, vtype, paper_pedal, vclass) -> list:
         """(corridor, first and last route index) of each corridor the route runs; one it
@@ -423,10 +421,8 @@ class Controller:
                 self.logger.flush_series(f.ids[i])
         routes, route_corridors, types, trav = (self.routes, self.route_corridors, self.types,
                                                 self.trav)
-        tuples = self.route_tuples
         for vid in ids:
             routes.pop(vid, None)
-            tuples.pop(vid, None)
             types.pop(vid, None)
             if route_corridors.pop(vid, None):  # no corridor, no traversal to abandon
                 trav.abandon(vid)
@@ -495,7 +491,7 @@ class Controller:
 
     def _edges_at(self, ids: list, r: list) -> list:
         """The edge index of each vehicle's route at route index ``r`` (-1 past its end)."""
-        routes = self.route_tuples
+        routes = self.routes
         try:
             return list(map(tuple.__getitem__, map(routes.__getitem__, ids), r))
         except IndexError:  # an index past the end of a route known: SUMO replaced it
@@ -530,7 +526,7 @@ class Controller:
         r_old = int(f.route_index[i])
         # a replaced route keeps the edges driven (changeTarget) or starts at the current
         # one (setRoute): the last edge known is the last match at or before r1
-        match = np.flatnonzero(ridx[:r1 + 1] == f.edge[i])
+        match = np.flatnonzero(np.array(ridx[:r1 + 1], np.int64) == f.edge[i])
         r0 = int(match[-1]) if match.size else max(r1 - 1, 0)
         f.route_index[i] = r0
         mine, trav = {}, self.trav
@@ -580,12 +576,12 @@ class Controller:
         route = self.routes[vid]
         for ci, k0, k1 in self.route_corridors[vid]:
             if r0 < k0 <= r1:  # entered the corridor's first edge (maybe skipped past it)
-                back = net.length[route[k0:r1]].sum()
+                back = net.length[list(route[k0:r1])].sum()
                 self.trav.enter(vid, ci, self._time_at(entry - back, t0, odo0, odo), entry - back,
                                 self.types[vid], f.pedal[i],
                                 vclass=self.type_info[self.types[vid]][4])
             if r0 < k1 < r1:  # and its last edge too was passed within the step
-                end = entry - net.length[route[k1 + 1:r1]].sum()
+                end = entry - net.length[list(route[k1 + 1:r1])].sum()
                 self.trav.exit(vid, ci, self._time_at(end, t0, odo0, odo), end)
 
     def _time_at(self, target: float, t0: float, odo0: float, odo1: float) -> float:
