@@ -268,6 +268,22 @@ def test_the_edge_tracking_loops_are_the_numpy_rules():
     assert 0 < k.size < rows.size
 
 
+@pytest.mark.parametrize("ballistic", [False, True])
+def test_the_odometers_advance_by_sumos_position_update(ballistic):
+    """Stage 2's loop: the distance of SUMO's position update (the speed after the step, or
+    the mean of the speeds either side under ballistic update), as numpy computes it, and
+    the odometers before and after, bit for bit."""
+    rng = np.random.default_rng(5)
+    speeds, v_prev, odo = rng.uniform(0, 30, 500), rng.uniform(0, 30, 500), rng.uniform(0, 9e3, 500)
+    dt = 0.1  # not 1: the step length must count
+    want = (0.5 * (speeds + v_prev) if ballistic else speeds) * dt
+    got_odo = odo.copy()
+    moved, odo0 = sk.odometers(speeds, v_prev, got_odo, dt, ballistic)
+    np.testing.assert_array_equal(moved, want)
+    np.testing.assert_array_equal(odo0, odo)
+    np.testing.assert_array_equal(got_odo, odo + want)
+
+
 @pytest.mark.parametrize("n_gone", [1, 3, 40, 1000])
 def test_the_arrival_loops_are_the_numpy_rules(n_gone):
     """Stage 1's loops: the running count by mode drops by the arrivals' modes, the

@@ -353,7 +353,7 @@ class Controller:
         pos = lane_position(vid)
         speed = get_speed(vid)
         self.types[vid] = vtype
-        lane_len = net.lane_length.get(lane_id(vid), net.length[ridx[ri]])
+        lane_len = net.lane_length.get(lane_id(vid), self._edge_length[ridx[ri]])
         self.driven_by[MODE_NAMES[mode]] += 1
         self.running_by_mode[mode] += 1
         z = [0.0] * N_STATES  # the model's state (mobility.STATES): at rest, at SUMO's speed
