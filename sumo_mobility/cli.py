@@ -54,7 +54,8 @@ def _cmd_batch(args) -> int:
     r = batch.run_batch(args.sweep, args.out, jobs=args.jobs, scheduler=args.scheduler,
                         resume=args.resume, progress=not args.no_progress,
                         any_version=args.resume_any_version,
-                        set_values=parse_set(args.set))
+                        set_values=parse_set(args.set),
+                        fork_server=not args.no_fork_server)
     m = r.manifest
     where = f"on {args.scheduler}" if args.scheduler else f"{args.jobs or 'all cores'} at a time"
     print(f"{len(m)} runs: {int((m['status'] == 'ok').sum())} complete, {r.failed} failed "
@@ -329,6 +330,9 @@ def build_parser() -> argparse.ArgumentParser:
                        "a Dask cluster")
     p.add_argument("sweep", help="sweep file (TOML)")
     _batch_options(p, "change a setting in every run, e.g. --set sumo.end_s=600")
+    p.add_argument("--no-fork-server", action="store_true",
+                   help="start each local run as a fresh Python process (as Dask workers "
+                        "do), not forked from a server that imported everything once")
     p.set_defaults(func=_cmd_batch)
 
     p = sub.add_parser("batch-report", help="print a batch's results and plot them as PNG")

@@ -124,3 +124,25 @@ def test_a_server_that_cant_start_leaves_the_batch_to_fresh_processes(tmp_path, 
     r = batch.run_batch(sw, tmp_path / "out", jobs=2)
     assert r.complete and r.fork_server_s is None
     assert "each run starts a Python process of its own" in caplog.text
+
+
+@pytest.mark.parametrize("flag, servers", [([], 1), (["--no-fork-server"], 0)],
+                         ids=["default", "--no-fork-server"])
+def test_the_cli_forks_runs_from_a_server_unless_told_not_to(flag, servers, tmp_path,
+                                                            monkeypatch):
+    from sumo_mobility import cli
+
+    made = []
+
+    def counted(**kw):
+        made.append(kw)
+        return forkserver.ForkServer(**kw)
+
+    monkeypatch.setattr(batch, "ForkServer", counted)
+    sw = _sweep(tmp_path / "one.toml", '[grid]\n"sumo.seed" = [1]\n')
+    out = tmp_path / "out"
+    assert cli.main(["batch", str(sw), "--out", str(out), "--jobs", "1", "--no-progress",
+                     *flag]) == 0
+    assert len(made) == servers
+    m = pd.read_csv(out / "manifest.csv")
+    assert list(m["status"]) == ["ok"] and (m["startup_s"] > 0).all()
