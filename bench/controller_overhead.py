@@ -431,6 +431,10 @@ def report_size(size: int, runs: dict, targets: list) -> None:
         print(f"    estimates: b/a {' | '.join(f'{x:.3f}' for x in ratios)} (paired median | "
               f"medians | plain + in-run added); added/floor "
               f"{' | '.join(f'{x:.2f}' for x in floors)} (paired | in-run)")
+        # how much of the ratio target the calls the controller can't avoid take on their own
+        print(f"    the call floor alone: plain + floor = "
+              f"{(plain_us + med(floor)) / plain_us:.3f}x plain (target "
+              f"{TARGET_RATIO[size]})")
         targets.append((f"controller_over_plain_{size}_{preset}", max(ratios),
                         f"<= {TARGET_RATIO[size]}", max(ratios) <= TARGET_RATIO[size]))
         targets.append((f"added_over_call_floor_{size}_{preset}", max(floors),
