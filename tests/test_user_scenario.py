@@ -27,10 +27,28 @@ def _elements(path):
 
 def _sumo_c(cfg, tmp_path, *extra):
     """Plain ``sumo -c`` on the user's config, its statistics beside it."""
-    stats = tmp_path / "sumo_c_statistics.xml"
-    subprocess.run([SUMO, "-c", str(cfg), "--statistic-output", str(stats), *extra],
-                   check=True, capture_output=True, timeout=600)
-    root = ET.parse(stats).getroot()
+    return _sumo_c_done(_sumo_c_started(cfg, tmp_path, *extra), tmp_path)
+
+
+def _sumo_c_started(cfg, tmp_path, *extra) -> subprocess.Popen:
+    """``sumo -c`` started, to run on the other core beside the test's own run."""
+    with open(tmp_path / "sumo_c_stderr.txt", "wb") as err:  # a file: a pipe could fill
+        return subprocess.Popen([SUMO, "-c", str(cfg), "--statistic-output",
+                                 str(tmp_path / "sumo_c_statistics.xml"), *extra],
+                                stdout=subprocess.DEVNULL, stderr=err)
+
+
+def _sumo_c_done(proc: subprocess.Popen, tmp_path) -> dict:
+    """The statistics of a ``sumo -c`` started by :func:`_sumo_c_started`, once it ended."""
+    try:
+        proc.wait(timeout=600)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    err = (tmp_path / "sumo_c_stderr.txt").read_text(errors="replace")
+    assert proc.returncode == 0, err[-2000:]
+    root = ET.parse(tmp_path / "sumo_c_statistics.xml").getroot()
     return {"inserted": int(root.find("vehicles").get("inserted")),
             "teleports": int(root.find("teleports").get("total"))}
 
@@ -51,8 +69,14 @@ def test_bologna_plain_is_sumo_c_exactly(tmp_path):
     os.chmod(copy, 0o755)
     for f in copy.iterdir():
         os.chmod(f, 0o644)
-    ref = _sumo_c(copy / "run.sumocfg", tmp_path)
-    r = _plain_run(BOLOGNA / "run.sumocfg", tmp_path / "ours")
+    sumo_c = _sumo_c_started(copy / "run.sumocfg", tmp_path)  # beside ours: 2 cores
+    try:
+        r = _plain_run(BOLOGNA / "run.sumocfg", tmp_path / "ours")
+    except BaseException:
+        sumo_c.kill()
+        sumo_c.wait()
+        raise
+    ref = _sumo_c_done(sumo_c, tmp_path)
     assert r.stats["departed"] == ref["inserted"] > 8000
     assert r.stats["teleports"] == ref["teleports"]
     ours, theirs = tmp_path / "ours" / "tripinfos.xml", copy / "tripinfos.xml"
