@@ -9,11 +9,13 @@ import os
 import signal
 import sys
 import threading
+import warnings
 from pathlib import Path
 
 from .errors import SumoMobilityError
 
 log = logging.getLogger("sumo_mobility")
+_PACKAGE = Path(__file__).resolve().parent
 
 
 
@@ -444,10 +446,27 @@ EXIT_OK, EXIT_RUNS_FAILED, EXIT_BAD_INPUT, EXIT_BUG = 0, 1, 2, 3
 EXIT_SIGINT, EXIT_SIGTERM = 130, 143
 
 
+def _warning_to_log(message, category, filename, lineno, file=None, line=None) -> None:
+    """A warning as one line of the log, not Python's report of the source line that raised
+    it: ours (data the library had to bend, say) as the message alone, another package's
+    with its kind and where it was raised."""
+    if Path(filename).resolve().is_relative_to(_PACKAGE):
+        log.warning("%s", message)
+    else:
+        logging.getLogger("py.warnings").warning("%s: %s (%s:%s)", category.__name__, message,
+                                                 filename, lineno)
+
+
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
                         format="%(levelname)s %(name)s: %(message)s", stream=sys.stderr)
+    with warnings.catch_warnings():
+        warnings.showwarning = _warning_to_log
+        return _main(args)
+
+
+def _main(args) -> int:
     previous = {}
     if threading.current_thread() is threading.main_thread():  # only it may set handlers
         previous = {sig: signal.signal(sig, handler) for sig, handler in

@@ -41,3 +41,32 @@ def test_our_errors_are_one_line_and_bugs_keep_their_traceback(tmp_path, error, 
                                       "integer, got 1.5")
     else:
         assert "internal error" in run.stderr and "a bug of ours" in run.stderr
+
+
+WARNS = """
+import sys, warnings
+from sumo_mobility import cli
+
+def warns(args):
+    # as the library warns: from a module of the package (cost_runs, road_user_cost)
+    warnings.warn_explicit("state 'today': 2 edge(s) outside the curves' levels 1..4 m/km "
+                           "take the nearest level's values: ['1', '14']", UserWarning,
+                           cli.__file__, 1)
+    warnings.warn("another package's", FutureWarning)
+    return 0
+
+cli._cmd_iri_show = warns
+sys.exit(cli.main(["iri", "show", "any.net.xml"]))
+"""
+
+
+def test_a_warning_reaches_the_user_as_one_log_line(tmp_path):
+    (tmp_path / "probe.py").write_text(WARNS)
+    run = subprocess.run([sys.executable, "probe.py"], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=120)
+    assert run.returncode == cli.EXIT_OK, run.stderr
+    ours, theirs = run.stderr.splitlines()
+    assert ours == ("WARNING sumo_mobility: state 'today': 2 edge(s) outside the curves' levels "
+                    "1..4 m/km take the nearest level's values: ['1', '14']"), run.stderr
+    assert theirs.startswith("WARNING py.warnings: FutureWarning: another package's (")
+    assert theirs.endswith("probe.py:10)"), run.stderr
