@@ -167,10 +167,17 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
     session.start()
     ctl = session.ctl
     session.adopt_running()
-    floor = {"get_s": 0.0, "get_n": 0, "set_s": 0.0, "set_n": 0}
+    floor = {f"{k}_{way}": 0 for k in ("get_s", "get_n", "set_s", "set_n")
+             for way in ("py", "cx")}
     again: list = []  # (vehicle, the command SUMO holds) sent two steps before
     get_speed = _fastest(lib, "vehicle", "getSpeed")
     set_cmd = _fastest(lib, "vehicle", "setSpeed" if preset == "paper" else "setSpeedFactor")
+    # the same calls from the controller's C++ loop, on alternate floor steps (None: the loop
+    # is not built, or this checkout has none)
+    compiled = getattr(ctl, "calls", None)
+    compiled = compiled if getattr(compiled, "kind", "") == "compiled" else None
+    kind = "speed" if preset == "paper" else "speed_factor"
+    floor_steps = [0]
     real_step = lib.simulationStep
 
     class FloorPass:  # session.lib for the floor steps: SUMO's step, then the floor's calls
@@ -185,16 +192,27 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
             ids = [v for v in ctl.fleet.ids if v not in gone]
             here = set(ids)
             pairs = [(v, c) for v, c in again if v in here]
-            t0 = pc()
-            np.fromiter(map(get_speed, ids), float, len(ids))
-            t1 = pc()
-            for v, c in pairs:
-                set_cmd(v, c)
-            t2 = pc()
-            floor["get_s"] += t1 - t0
-            floor["get_n"] += len(ids)
-            floor["set_s"] += t2 - t1
-            floor["set_n"] += len(pairs)
+            floor_steps[0] += 1
+            way = "cx" if compiled is not None and floor_steps[0] % 2 == 0 else "py"
+            if way == "py":  # as the issue counts it: libsumo's bindings, a call a vehicle
+                t0 = pc()
+                np.fromiter(map(get_speed, ids), float, len(ids))
+                t1 = pc()
+                for v, c in pairs:
+                    set_cmd(v, c)
+                t2 = pc()
+            else:
+                who = [v for v, _ in pairs]
+                rows, values = np.arange(len(who)), np.array([c for _, c in pairs], float)
+                t0 = pc()
+                compiled.get_speeds(ids)
+                t1 = pc()
+                compiled.send(kind, who, rows, values)
+                t2 = pc()
+            floor[f"get_s_{way}"] += t1 - t0
+            floor[f"get_n_{way}"] += len(ids)
+            floor[f"set_s_{way}"] += t2 - t1
+            floor[f"set_n_{way}"] += len(pairs)
 
     class TimedStep:  # session.lib for the timed steps: SUMO's own step timed in the run
         def __getattr__(self, name):
@@ -245,13 +263,19 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
     session.close()
     per_vs = 1e6 / running
     sent_per_vs = sent / running
-    get_us = floor["get_s"] / max(floor["get_n"], 1) * 1e6
-    set_us = floor["set_s"] / max(floor["set_n"], 1) * 1e6
-    return {"step_s": wall / timed_steps, "running": running / timed_steps,
-            "rss": _peak_rss_bytes(), "own_bytes_per_vehicle": own / max(n_now, 1),
-            "stages_us": {m: acc[m] * per_vs for m in WRAPPED + ["sumo_step"]},
-            "sent_per_vehicle_step": sent_per_vs, "get_us": get_us, "set_us": set_us,
-            "floor_us": get_us + set_us * sent_per_vs}
+    def per_call_us(key: str, way: str) -> float:
+        return floor[f"{key}_s_{way}"] / max(floor[f"{key}_n_{way}"], 1) * 1e6
+
+    get_us, set_us = per_call_us("get", "py"), per_call_us("set", "py")
+    out = {"step_s": wall / timed_steps, "running": running / timed_steps,
+           "rss": _peak_rss_bytes(), "own_bytes_per_vehicle": own / max(n_now, 1),
+           "stages_us": {m: acc[m] * per_vs for m in WRAPPED + ["sumo_step"]},
+           "sent_per_vehicle_step": sent_per_vs, "get_us": get_us, "set_us": set_us,
+           "floor_us": get_us + set_us * sent_per_vs, "calls": getattr(
+               getattr(ctl, "calls", None), "kind", "python")}
+    if floor["get_n_cx"]:
+        out["floor_cx_us"] = per_call_us("get", "cx") + per_call_us("set", "cx") * sent_per_vs
+    return out
 
 
 def child_traci(preset: str, size: int, cfg_dir: Path) -> dict:
@@ -393,6 +417,10 @@ def report_size(size: int, runs: dict, targets: list) -> None:
               f"{med([o['set_us'] for o in ours]):.3f} us x "
               f"{med([o['sent_per_vehicle_step'] for o in ours]):.3f} sent per vehicle-step); "
               f"added/floor {med(over_floor):.2f} {spread(over_floor, '{:.2f}')}")
+        cx = [o["floor_cx_us"] for o in ours if "floor_cx_us" in o]
+        print(f"    the controller's calls: {', '.join(sorted({o['calls'] for o in ours}))}"
+              + (f"; the floor's calls from its C++ loop {med(cx):.3f} us {spread(cx)}, "
+                 f"{med(cx) / med(floor):.2f}x the floor from Python" if cx else ""))
         if traci:
             c_added = [(t["step_s"] * 1e3 - med(a)) / t["running"] * 1e3 for t in traci]
             print(f"(c) naive TraCI, {preset:8s}: "

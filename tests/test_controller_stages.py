@@ -211,11 +211,16 @@ def test_one_physical_model_as_scalars_is_the_gather_bit_for_bit():
 
 
 def test_the_per_vehicle_calls_are_libsumos_own(observed):
-    """The controller calls libsumo's SWIG functions (the Python wrappers only forward)."""
+    """The controller's per-vehicle calls go straight to libsumo: from its C++ loop where
+    that is built, else through libsumo's SWIG functions (the Python wrappers only
+    forward)."""
     session, _, _ = observed
     import libsumo
-    ctl = session.ctl
-    assert ctl._get_speed is libsumo._libsumo.vehicle_getSpeed
-    assert ctl._set_speed is libsumo._libsumo.vehicle_setSpeed
-    vid = ctl.fleet.ids[0]
-    assert ctl._get_speed(vid) == libsumo.vehicle.getSpeed(vid)
+
+    from sumo_mobility.simulation import sumo_calls
+    calls = session.ctl.calls
+    module, _ = sumo_calls.compiled_module(libsumo)
+    assert calls.kind == ("compiled" if module is not None else "python")
+    python = sumo_calls.PythonCalls(libsumo)
+    assert python._get_speed is libsumo._libsumo.vehicle_getSpeed
+    assert python._set["speed"] is libsumo._libsumo.vehicle_setSpeed

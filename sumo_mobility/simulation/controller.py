@@ -30,7 +30,6 @@ the same order, and so does the arithmetic of stages 1–3; the calls into SUMO 
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import fields
 from itertools import repeat
 
@@ -48,6 +47,7 @@ from . import corridors as corr
 from .errors import SimulationError
 from .fleet import PAPER, PHYSICAL, SUMO, Fleet
 from .net_arrays import NetArrays
+from .sumo_calls import sumo_call, vehicle_calls
 
 #: speedMode bits: 0 safe speed, 2 maximum deceleration, 3 right of way, 4 brake for red
 #: lights; speed limits are kept (bit 6 off).  SUMO's safe speed also bounds each step's
@@ -75,20 +75,6 @@ DEPARTURE_COLUMNS = ("z", "mode", "model", "pedal", "pedal_const", "v_prev", "en
 ROUTE_CACHE_SIZE = 20_000
 #: the driver-pedal mode's pedal levels are every newton from 0 to pedal.max_N [N]
 DRIVER_PEDAL_STEP_N = 1.0
-
-
-def sumo_call(lib, domain: str, name: str):
-    """The function behind ``lib.<domain>.<name>``: libsumo's own binding where there is
-    one (``libsumo.vehicle.getSpeed`` is a Python wrapper around
-    ``libsumo._libsumo.vehicle_getSpeed``; called per vehicle and step, the wrapper costs
-    about a fifth of the call), else the API's function (TraCI, for sumo-gui)."""
-    raw = getattr(getattr(lib, "_libsumo", None), f"{domain}_{name}", None)
-    return raw if callable(raw) else getattr(getattr(lib, domain), name)
-
-
-def _drain(calls) -> None:
-    """Make every call of an iterator of calls (``map``), at C speed."""
-    deque(calls, maxlen=0)
 
 
 class _OneRoad:
@@ -146,10 +132,10 @@ class Controller:
         self.ballistic = False
         self.logger = None
         self._steady: dict = {}  # (model, pedal) → the chain's steady state
-        # the per-vehicle calls of every step, bound once
-        self._get_speed = sumo_call(lib, "vehicle", "getSpeed")
-        self._set_speed = sumo_call(lib, "vehicle", "setSpeed")
-        self._get_route_index = sumo_call(lib, "vehicle", "getRouteIndex")
+        # the per-vehicle calls of every step: getSpeed of each vehicle, getRouteIndex of
+        # those past their edge's end, the commands (one C++ loop each where it can be had)
+        self.calls = vehicle_calls(lib)
+        # those of the few vehicles a step that moved onto a next edge, bound once
         self._get_lane_position = sumo_call(lib, "vehicle", "getLanePosition")
         self._get_lane_id = sumo_call(lib, "vehicle", "getLaneID")
         # and those of each departure
@@ -157,7 +143,6 @@ class Controller:
             "getTypeID", "getRoute", "getRouteIndex", "getLanePosition", "getSpeed",
             "getLaneID", "getSpeedFactor"))
         self._set_speed_mode = sumo_call(lib, "vehicle", "setSpeedMode")
-        self._set_speed_factor = sumo_call(lib, "vehicle", "setSpeedFactor")
         self._route_rows: dict[tuple, tuple] = {}  # a route's edges → their indices
         self._every_row = np.arange(0)  # a range, sliced for "all rows" as an index
         self._edge_length = net.length.tolist()  # per edge [m], for Python's lookups
@@ -453,7 +438,7 @@ class Controller:
         (SUMO's own position update) and its odometer before [m]; the odometers advance by
         it (one compiled loop, ``step_kernels.odometers``)."""
         f = self.fleet
-        speeds = np.fromiter(map(self._get_speed, f.ids), float, len(f))
+        speeds = self.calls.get_speeds(f.ids)
         moved, odo0 = self._kernels.odometers(speeds, f.v_prev, f.odo, self.dt, self.ballistic)
         return speeds, moved, odo0
 
@@ -472,11 +457,10 @@ class Controller:
                     self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i],
                                                           f.odo[i]), f.end_odo[i])
         if poll.size:
-            ids = list(map(f.ids.__getitem__, poll.tolist()))
-            r1 = np.fromiter(map(self._get_route_index, ids), np.int64, poll.size)
+            r1 = self.calls.get_route_indices(f.ids, poll)
             on, rows, r1 = self._kernels.moved_on(poll, r1, f.route_index)
             if on.size:
-                ids = list(map(ids.__getitem__, on.tolist()))
+                ids = list(map(f.ids.__getitem__, rows.tolist()))
                 lanes = list(map(self._get_lane_id, ids))
                 edge = self._edges_at(ids, r1.tolist())
                 # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
@@ -634,7 +618,7 @@ class Controller:
 
     def send_speeds(self, which: np.ndarray, cmd: np.ndarray) -> int:
         """``setSpeed`` to the vehicles of rows ``which`` (it persists in SUMO)."""
-        return self._send(which, cmd, self._set_speed, self.fleet.v_sent, "speed")
+        return self._send(which, cmd, self.fleet.v_sent, "speed")
 
     def _row_index(self, rows) -> np.ndarray:
         """Rows as an index array (``slice(None)``: all of them, a view of a cached range)."""
@@ -645,14 +629,14 @@ class Controller:
             self._every_row = np.arange(max(2 * n, 64))
         return self._every_row[:n]
 
-    def _send(self, which: np.ndarray, value: np.ndarray, call, sent_col, kind: str) -> int:
-        """Send ``value`` to the vehicles of rows ``which`` with ``call`` (a setter of
-        libsumo's), noting it in the fleet's ``sent_col``."""
-        who, what = list(map(self.fleet.ids.__getitem__, which.tolist())), value.tolist()
-        _drain(map(call, who, what))
+    def _send(self, which: np.ndarray, value: np.ndarray, sent_col, kind: str) -> int:
+        """Send ``value`` to the vehicles of rows ``which`` (``kind``: "speed", setSpeed, or
+        "speed_factor", setSpeedFactor), noting it in the fleet's ``sent_col``."""
+        ids = self.fleet.ids
+        self.calls.send(kind, ids, which, value)
         sent_col[which] = value
         if self.record:
-            self.sent += [(kind, v, c) for v, c in zip(who, what)]
+            self.sent += [(kind, ids[i], c) for i, c in zip(which.tolist(), value.tolist())]
         return which.size
 
     def physical_stage(self, rows: np.ndarray, speeds: np.ndarray, moved: np.ndarray) -> int:
@@ -694,7 +678,7 @@ class Controller:
             self.net.speed, *self.phys_speed_terms, self.phys_top, SPEED_FACTOR_TOLERANCE)
         if not which.size:
             return 0
-        return self._send(which, value, self._set_speed_factor, f.sf_sent, "speed_factor")
+        return self._send(which, value, f.sf_sent, "speed_factor")
 
     def energy_table(self) -> pd.DataFrame:
         """Per edge and physical class: vehicle-km, vehicle-hours (the steps a vehicle of

@@ -27,11 +27,12 @@ from .. import network
 from ..scenario import Scenario, provenance
 from . import corridors as corr
 from . import net_arrays, outputs, sumo_command, trips
-from .controller import Controller, sumo_call
+from .controller import Controller
 from .errors import SimulationError
 from .fleet import PAPER, Fleet
 from .paths import portable_command
 from .result import RunResult, RunStats, StepCommands
+from .sumo_calls import sumo_call
 
 __all__ = ["GuiOptions", "Observer", "RunResult", "Session", "SimulationError", "StepCommands"]
 
@@ -203,7 +204,9 @@ class Session:
         st.sumo_options = {k: portable_command([v], where, base)[0]
                            for k, v in effective.items()}
         st.seed = int(effective["seed"]) if "seed" in effective else self.s.seed
-        st.versions = {**provenance.versions(), "sumo_reported": self.lib.getVersion()[1]}
+        st.versions = {**provenance.versions(), "sumo_reported": self.lib.getVersion()[1],
+                       # where the per-vehicle calls were made from (the same results)
+                       "controller_calls": self.ctl.calls.kind}
         end = float(effective.get("end", -1))
         self._end_s = end if end >= 0 else None
 

@@ -1,0 +1,14 @@
+"""The one compiled part: the controller's per-vehicle libsumo calls in a C++ loop
+(sumo_mobility/simulation/_sumo_calls.cpp; see sumo_calls.py).  It is optional: where it
+can't be built (no C++ compiler) the install goes on, and the calls are made from Python,
+with the same results."""
+
+from setuptools import Extension, setup
+
+setup(ext_modules=[Extension(
+    "sumo_mobility.simulation._sumo_calls",
+    sources=["sumo_mobility/simulation/_sumo_calls.cpp"],
+    language="c++",
+    extra_compile_args=["-O2", "-std=c++17"],
+    optional=True,
+)])

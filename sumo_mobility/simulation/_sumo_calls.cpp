@@ -1,0 +1,208 @@
+// The controller's per-vehicle calls into libsumo, made in one loop per step.
+//
+// Called from Python, each libsumo call pays its SWIG wrapper: the argument's conversion to
+// a std::string, the call's frame and the result's boxing.  That is about half of a
+// getSpeed's 0.23 us at 1,000 vehicles, more than the controller's own arithmetic.  Here
+// the loop is C++, and each call goes straight to libsumo's C++ function, with the same
+// arguments in the same order as the Python loop would make (so the same results, bit for
+// bit).
+//
+// libsumo's functions are declared here, not included: only their signatures are needed,
+// and they are those of the libsumo version pyproject.toml pins.  The module resolves them
+// against the _libsumo.so Python has loaded (sumo_calls.py makes its symbols global first);
+// if they are not there, importing the module fails and the controller makes the calls from
+// Python instead.
+
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#include <cstdint>
+#include <exception>
+#include <string>
+
+namespace libsumo {
+class Vehicle {
+public:
+    static double getSpeed(const std::string& vehID);
+    static int getRouteIndex(const std::string& vehID);
+    static void setSpeed(const std::string& vehID, double speed);
+    static void setSpeedFactor(const std::string& vehID, double factor);
+};
+}  // namespace libsumo
+
+namespace {
+
+// A buffer argument of the given item format ('d' double, 'q' int64) and size.
+class Buffer {
+public:
+    Buffer() : ok_(false) {}
+    ~Buffer() {
+        if (ok_) PyBuffer_Release(&view_);
+    }
+    bool take(PyObject* obj, const char* name, char kind, bool writable) {
+        int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
+        if (PyObject_GetBuffer(obj, &view_, flags) != 0) return false;
+        ok_ = true;
+        const char* f = view_.format ? view_.format : "B";
+        if (*f == '<' || *f == '=' || *f == '@') ++f;
+        bool same = (kind == 'd') ? (f[0] == 'd' && f[1] == '\0')
+                                  : ((f[0] == 'q' || f[0] == 'l') && f[1] == '\0' &&
+                                     view_.itemsize == 8);
+        if (!same || view_.ndim != 1) {
+            PyErr_Format(PyExc_TypeError, "%s: a 1-d contiguous array of %s", name,
+                         kind == 'd' ? "float64" : "int64");
+            return false;
+        }
+        return true;
+    }
+    Py_ssize_t size() const { return view_.shape ? view_.shape[0] : 0; }
+    void* data() const { return view_.buf; }
+
+private:
+    Py_buffer view_;
+    bool ok_;
+};
+
+// The vehicle ids: a list of str, each read as UTF-8 (for an ASCII str, its own bytes).
+class Ids {
+public:
+    explicit Ids(PyObject* list) : list_(list) {}
+    bool check() const {
+        if (!PyList_Check(list_)) {
+            PyErr_SetString(PyExc_TypeError, "ids: a list of str");
+            return false;
+        }
+        return true;
+    }
+    Py_ssize_t size() const { return PyList_GET_SIZE(list_); }
+    // id ``i`` into ``out`` (its capacity is reused from one vehicle to the next)
+    bool get(Py_ssize_t i, std::string& out) const {
+        Py_ssize_t len;
+        const char* c = PyUnicode_AsUTF8AndSize(PyList_GET_ITEM(list_, i), &len);
+        if (c == nullptr) return false;
+        out.assign(c, static_cast<size_t>(len));
+        return true;
+    }
+
+private:
+    PyObject* list_;
+};
+
+PyObject* fail(const std::exception& e) {
+    PyErr_SetString(PyExc_RuntimeError, e.what());
+    return nullptr;
+}
+
+bool rows_in_range(const int64_t* rows, Py_ssize_t m, Py_ssize_t n) {
+    for (Py_ssize_t k = 0; k < m; ++k) {
+        if (rows[k] < 0 || rows[k] >= n) {
+            PyErr_Format(PyExc_IndexError, "rows: %lld is not a row of %zd ids",
+                         static_cast<long long>(rows[k]), n);
+            return false;
+        }
+    }
+    return true;
+}
+
+// get_speeds(ids, out): out[i] = getSpeed(ids[i]) for every id
+PyObject* get_speeds(PyObject*, PyObject* args) {
+    PyObject *ids_obj, *out_obj;
+    if (!PyArg_ParseTuple(args, "OO", &ids_obj, &out_obj)) return nullptr;
+    Ids ids(ids_obj);
+    Buffer out;
+    if (!ids.check() || !out.take(out_obj, "out", 'd', true)) return nullptr;
+    const Py_ssize_t n = ids.size();
+    if (out.size() != n) {
+        PyErr_Format(PyExc_ValueError, "out: %zd values for %zd ids", out.size(), n);
+        return nullptr;
+    }
+    double* o = static_cast<double*>(out.data());
+    std::string id;
+    try {
+        for (Py_ssize_t i = 0; i < n; ++i) {
+            if (!ids.get(i, id)) return nullptr;
+            o[i] = libsumo::Vehicle::getSpeed(id);
+        }
+    } catch (const std::exception& e) {
+        return fail(e);
+    }
+    Py_RETURN_NONE;
+}
+
+// get_route_indices(ids, rows, out): out[k] = getRouteIndex(ids[rows[k]])
+PyObject* get_route_indices(PyObject*, PyObject* args) {
+    PyObject *ids_obj, *rows_obj, *out_obj;
+    if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &out_obj)) return nullptr;
+    Ids ids(ids_obj);
+    Buffer rows, out;
+    if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
+        !out.take(out_obj, "out", 'q', true))
+        return nullptr;
+    const Py_ssize_t m = rows.size();
+    if (out.size() != m) {
+        PyErr_Format(PyExc_ValueError, "out: %zd values for %zd rows", out.size(), m);
+        return nullptr;
+    }
+    const int64_t* r = static_cast<const int64_t*>(rows.data());
+    if (!rows_in_range(r, m, ids.size())) return nullptr;
+    int64_t* o = static_cast<int64_t*>(out.data());
+    std::string id;
+    try {
+        for (Py_ssize_t k = 0; k < m; ++k) {
+            if (!ids.get(r[k], id)) return nullptr;
+            o[k] = libsumo::Vehicle::getRouteIndex(id);
+        }
+    } catch (const std::exception& e) {
+        return fail(e);
+    }
+    Py_RETURN_NONE;
+}
+
+// set(ids, rows, values): setter(ids[rows[k]], values[k]), in the order of rows
+template <void (*setter)(const std::string&, double)>
+PyObject* set_each(PyObject*, PyObject* args) {
+    PyObject *ids_obj, *rows_obj, *values_obj;
+    if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &values_obj)) return nullptr;
+    Ids ids(ids_obj);
+    Buffer rows, values;
+    if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
+        !values.take(values_obj, "values", 'd', false))
+        return nullptr;
+    const Py_ssize_t m = rows.size();
+    if (values.size() != m) {
+        PyErr_Format(PyExc_ValueError, "values: %zd values for %zd rows", values.size(), m);
+        return nullptr;
+    }
+    const int64_t* r = static_cast<const int64_t*>(rows.data());
+    if (!rows_in_range(r, m, ids.size())) return nullptr;
+    const double* v = static_cast<const double*>(values.data());
+    std::string id;
+    try {
+        for (Py_ssize_t k = 0; k < m; ++k) {
+            if (!ids.get(r[k], id)) return nullptr;
+            setter(id, v[k]);
+        }
+    } catch (const std::exception& e) {
+        return fail(e);
+    }
+    Py_RETURN_NONE;
+}
+
+PyMethodDef methods[] = {
+    {"get_speeds", get_speeds, METH_VARARGS,
+     "get_speeds(ids, out): out[i] = vehicle.getSpeed(ids[i])"},
+    {"get_route_indices", get_route_indices, METH_VARARGS,
+     "get_route_indices(ids, rows, out): out[k] = vehicle.getRouteIndex(ids[rows[k]])"},
+    {"set_speeds", set_each<libsumo::Vehicle::setSpeed>, METH_VARARGS,
+     "set_speeds(ids, rows, values): vehicle.setSpeed(ids[rows[k]], values[k])"},
+    {"set_speed_factors", set_each<libsumo::Vehicle::setSpeedFactor>, METH_VARARGS,
+     "set_speed_factors(ids, rows, values): vehicle.setSpeedFactor(ids[rows[k]], values[k])"},
+    {nullptr, nullptr, 0, nullptr}};
+
+PyModuleDef module = {PyModuleDef_HEAD_INIT, "_sumo_calls",
+                      "The controller's per-vehicle libsumo calls, one C++ loop a step.", -1,
+                      methods};
+
+}  // namespace
+
+PyMODINIT_FUNC PyInit__sumo_calls() { return PyModule_Create(&module); }

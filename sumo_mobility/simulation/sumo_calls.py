@@ -1,0 +1,144 @@
+"""The controller's per-vehicle calls into SUMO, made in one C++ loop a step where it can.
+
+Every step the controller asks SUMO each running vehicle's speed, the route index of the few
+past their edge's end, and sends the commands that changed.  From Python each call pays
+libsumo's SWIG wrapper as well as SUMO's own work: about half of a ``getSpeed``'s cost at
+1,000 vehicles (measured by ``bench/controller_overhead.py``, which prints both).  The
+extension ``_sumo_calls`` (``_sumo_calls.cpp``, built when the package is installed) makes the
+same calls, in the same order and with the same arguments, from a C++ loop straight into
+libsumo's functions, so a run's results are the same bit for bit either way.
+
+:func:`vehicle_calls` gives that where it can: with libsumo (not TraCI, for sumo-gui) and
+with the extension built and matching the libsumo loaded; otherwise the same calls are made
+from Python.  The environment variable ``SUMO_MOBILITY_CALLS`` chooses: ``auto`` (the
+default), ``python`` (from Python, even where the loop is built) or ``compiled`` (the loop, or
+an error saying why it can't be had).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import logging
+import os
+from collections import deque
+
+import numpy as np
+
+from .errors import SimulationError
+
+log = logging.getLogger(__name__)
+
+#: the environment variable that chooses where the calls are made from, and its values
+ENV_VAR = "SUMO_MOBILITY_CALLS"
+CHOICES = ("auto", "python", "compiled")
+
+
+def sumo_call(lib, domain: str, name: str):
+    """The function behind ``lib.<domain>.<name>``: libsumo's own binding where there is
+    one (``libsumo.vehicle.getSpeed`` is a Python wrapper around
+    ``libsumo._libsumo.vehicle_getSpeed``; called per vehicle and step, the wrapper costs
+    about a fifth of the call), else the API's function (TraCI, for sumo-gui)."""
+    raw = getattr(getattr(lib, "_libsumo", None), f"{domain}_{name}", None)
+    return raw if callable(raw) else getattr(getattr(lib, domain), name)
+
+
+def _drain(calls) -> None:
+    """Make every call of an iterator of calls (``map``), at C speed."""
+    deque(calls, maxlen=0)
+
+
+class PythonCalls:
+    """The calls from Python, one binding call per vehicle (libsumo's or TraCI's)."""
+
+    kind = "python"
+
+    def __init__(self, lib):
+        self._get_speed = sumo_call(lib, "vehicle", "getSpeed")
+        self._get_route_index = sumo_call(lib, "vehicle", "getRouteIndex")
+        self._set = {"speed": sumo_call(lib, "vehicle", "setSpeed"),
+                     "speed_factor": sumo_call(lib, "vehicle", "setSpeedFactor")}
+
+    def get_speeds(self, ids: list) -> np.ndarray:
+        """Each vehicle's speed [m/s], in the order of ``ids``."""
+        return np.fromiter(map(self._get_speed, ids), float, len(ids))
+
+    def get_route_indices(self, ids: list, rows: np.ndarray) -> np.ndarray:
+        """The route index of the vehicles ``ids[rows]``."""
+        return np.fromiter(map(self._get_route_index, map(ids.__getitem__, rows.tolist())),
+                           np.int64, rows.size)
+
+    def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray) -> None:
+        """``setSpeed`` (kind "speed") or ``setSpeedFactor`` ("speed_factor") of
+        ``values[k]`` to vehicle ``ids[rows[k]]``, in the order of ``rows``."""
+        _drain(map(self._set[kind], map(ids.__getitem__, rows.tolist()), values.tolist()))
+
+
+class CompiledCalls:
+    """The same calls from the C++ loop of ``_sumo_calls``; its errors (SUMO's, such as a
+    vehicle unknown) are raised as libsumo's ``TraCIException``, as the bindings raise."""
+
+    kind = "compiled"
+
+    def __init__(self, lib, module):
+        self._m, self._error = module, lib.TraCIException
+        self._set = {"speed": module.set_speeds, "speed_factor": module.set_speed_factors}
+
+    def get_speeds(self, ids: list) -> np.ndarray:
+        out = np.empty(len(ids))
+        try:
+            self._m.get_speeds(ids, out)
+        except RuntimeError as exc:
+            raise self._error(str(exc)) from None
+        return out
+
+    def get_route_indices(self, ids: list, rows: np.ndarray) -> np.ndarray:
+        out = np.empty(rows.size, np.int64)
+        try:
+            self._m.get_route_indices(ids, rows, out)
+        except RuntimeError as exc:
+            raise self._error(str(exc)) from None
+        return out
+
+    def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray) -> None:
+        try:
+            self._set[kind](ids, rows, values)
+        except RuntimeError as exc:
+            raise self._error(str(exc)) from None
+
+
+def compiled_module(lib) -> tuple:
+    """(the ``_sumo_calls`` extension bound to ``lib``'s C++ functions, None), or (None, why
+    not): ``lib`` is not libsumo, or the extension is not built, or it does not match the
+    libsumo loaded."""
+    path = getattr(getattr(lib, "_libsumo", None), "__file__", None)
+    if path is None:  # TraCI (sumo-gui): the calls cross a socket, one at a time
+        return None, f"{getattr(lib, '__name__', lib)} is not libsumo"
+    try:
+        # the extension's libsumo symbols resolve against the _libsumo.so already loaded
+        # (the very library SWIG's calls reach; Python loaded it with its symbols local)
+        ctypes.CDLL(path, mode=os.RTLD_GLOBAL | getattr(os, "RTLD_NOLOAD", 0))
+        from . import _sumo_calls
+    except (ImportError, OSError) as exc:
+        return None, f"the extension sumo_mobility.simulation._sumo_calls: {exc}"
+    return _sumo_calls, None
+
+
+def vehicle_calls(lib):
+    """The controller's per-vehicle calls for ``lib``, as :data:`ENV_VAR` chooses (see the
+    module docstring): compiled where it can, else from Python."""
+    choice = os.environ.get(ENV_VAR, "auto") or "auto"
+    if choice not in CHOICES:
+        raise SimulationError(f"environment variable {ENV_VAR}={choice!r}: not one of "
+                              f"{', '.join(CHOICES)}; unset it for the default, auto")
+    if choice == "python":
+        return PythonCalls(lib)
+    module, why = compiled_module(lib)
+    if module is not None:
+        return CompiledCalls(lib, module)
+    if choice == "compiled":
+        raise SimulationError(f"{ENV_VAR}=compiled, but the controller's calls can't be made "
+                              f"from C++: {why}. With a C++ compiler (g++), reinstall the "
+                              f"package (python -m pip install -e .) to build the extension, "
+                              f"or unset {ENV_VAR}")
+    log.debug("the controller's calls from Python: %s", why)
+    return PythonCalls(lib)

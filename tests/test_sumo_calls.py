@@ -1,0 +1,139 @@
+"""The controller's per-vehicle calls: the C++ loop (``_sumo_calls``) against libsumo's own
+bindings, on a real simulation, and whole runs made either way, compared bit for bit."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import REPO
+
+from sumo_mobility import scenario, simulation
+from sumo_mobility.scenario import with_changes
+from sumo_mobility.simulation import SimulationError
+from sumo_mobility.simulation import sumo_calls as sc
+
+pytestmark = pytest.mark.sumo
+
+libsumo = pytest.importorskip("libsumo")
+
+
+def _compiled_or_skip():
+    module, why = sc.compiled_module(libsumo)
+    if module is None:
+        # CI installs a compiler with the project: there the loop must be built
+        assert os.environ.get("CI") != "true", f"under CI=true the loop must be built: {why}"
+        pytest.skip(f"the compiled calls are not built here ({why})")
+    return sc.CompiledCalls(libsumo, module)
+
+
+@pytest.fixture(scope="module")
+def running():
+    """A real simulation of the urban corridor, stepped until it has vehicles on the road."""
+    s = scenario.load(REPO / "scenarios" / "urban_corridor.toml")
+    session = simulation.Session(with_changes(s, end_s=400.0), None)
+    session.start()
+    try:
+        while len(libsumo.vehicle.getIDList()) < 30:
+            session.step()
+        yield session
+    finally:
+        session.close()
+
+
+def test_both_ways_read_the_same_speeds_and_route_indices(running):
+    compiled, python = _compiled_or_skip(), sc.PythonCalls(libsumo)
+    ids = list(libsumo.vehicle.getIDList())
+    speeds = compiled.get_speeds(ids)
+    np.testing.assert_array_equal(speeds, python.get_speeds(ids))
+    np.testing.assert_array_equal(speeds, [libsumo.vehicle.getSpeed(v) for v in ids])
+    assert speeds.max() > 0  # moving vehicles, not a column of zeros
+    rows = np.arange(len(ids))[::-1].copy()  # any order: rows index the ids
+    route = compiled.get_route_indices(ids, rows)
+    assert route.dtype == np.int64
+    np.testing.assert_array_equal(route, python.get_route_indices(ids, rows))
+    np.testing.assert_array_equal(route, [libsumo.vehicle.getRouteIndex(ids[i]) for i in rows])
+
+
+def test_a_command_reaches_the_vehicles_its_rows_name(running):
+    compiled = _compiled_or_skip()
+    ids = list(libsumo.vehicle.getIDList())
+    before = {v: libsumo.vehicle.getSpeedFactor(v) for v in ids}
+    rows = np.array([2, 0], np.int64)
+    values = np.array([0.81, 0.93])
+    compiled.send("speed_factor", ids, rows, values)
+    assert libsumo.vehicle.getSpeedFactor(ids[2]) == 0.81
+    assert libsumo.vehicle.getSpeedFactor(ids[0]) == 0.93
+    assert libsumo.vehicle.getSpeedFactor(ids[1]) == before[ids[1]]  # not in rows: untouched
+    for i in (0, 2):
+        libsumo.vehicle.setSpeedFactor(ids[i], before[ids[i]])
+
+
+@pytest.mark.parametrize("call", ["get_speeds", "get_route_indices", "send"])
+def test_an_unknown_vehicle_is_sumos_error_not_a_crash(running, call):
+    compiled = _compiled_or_skip()
+    ids = ["no_such_vehicle"]
+    with pytest.raises(libsumo.TraCIException, match="no_such_vehicle"):
+        if call == "get_speeds":
+            compiled.get_speeds(ids)
+        elif call == "get_route_indices":
+            compiled.get_route_indices(ids, np.zeros(1, np.int64))
+        else:
+            compiled.send("speed", ids, np.zeros(1, np.int64), np.ones(1))
+
+
+@pytest.mark.parametrize("rows, values, error", [
+    (np.array([5], np.int64), np.ones(1), IndexError),  # a row past the ids
+    (np.array([-1], np.int64), np.ones(1), IndexError),
+    (np.array([0], np.int32), np.ones(1), TypeError),  # not int64
+    (np.array([0], np.int64), np.ones(1, np.float32), TypeError),  # not float64
+    (np.array([0, 0], np.int64), np.ones(1), ValueError),  # sizes differ
+])
+def test_bad_arguments_are_refused_before_any_call(running, rows, values, error):
+    compiled = _compiled_or_skip()
+    ids = list(libsumo.vehicle.getIDList())[:1]
+    with pytest.raises(error):
+        compiled._m.set_speeds(ids, rows, values)
+
+
+def test_the_environment_variable_chooses_and_a_bad_value_says_so(monkeypatch):
+    monkeypatch.setenv(sc.ENV_VAR, "python")
+    assert isinstance(sc.vehicle_calls(libsumo), sc.PythonCalls)
+    monkeypatch.setenv(sc.ENV_VAR, "fast")
+    with pytest.raises(SimulationError, match=r"SUMO_MOBILITY_CALLS='fast'.*auto, python, "
+                                              r"compiled"):
+        sc.vehicle_calls(libsumo)
+    traci = pytest.importorskip("traci")  # sumo-gui's runs: calls over a socket
+    monkeypatch.setenv(sc.ENV_VAR, "compiled")
+    with pytest.raises(SimulationError, match="traci is not libsumo"):
+        sc.vehicle_calls(traci)
+    monkeypatch.delenv(sc.ENV_VAR)
+    assert isinstance(sc.vehicle_calls(traci), sc.PythonCalls)
+
+
+def _run(s, monkeypatch, choice: str):
+    monkeypatch.setenv(sc.ENV_VAR, choice)
+    result = simulation.run(s, None)
+    assert result.stats.versions["controller_calls"] == choice
+    return result
+
+
+@pytest.mark.parametrize("name, changes", [
+    ("paper_track.toml", []),  # the paper's readings: setSpeed
+    ("urban_corridor.toml", [("vehicle.preset", "paper")]),  # setSpeed, signals, corridors
+    ("urban_corridor.toml", []),  # the physical mode: setSpeedFactor on entering an edge
+])
+def test_a_run_is_the_same_bit_for_bit_either_way(monkeypatch, name, changes):
+    _compiled_or_skip()
+    s = scenario.load(REPO / "scenarios" / name, changes)
+    python, compiled = _run(s, monkeypatch, "python"), _run(s, monkeypatch, "compiled")
+    assert len(python.travel_times) > 0
+    pd.testing.assert_frame_equal(python.travel_times, compiled.travel_times, check_exact=True)
+    pd.testing.assert_frame_equal(python.corridor_summary, compiled.corridor_summary,
+                                  check_exact=True)
+    assert python.tables.keys() == compiled.tables.keys()
+    for key, table in python.tables.items():
+        pd.testing.assert_frame_equal(table, compiled.tables[key], check_exact=True)
+    assert python.stats.commands_sent == compiled.stats.commands_sent > 0
