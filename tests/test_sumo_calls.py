@@ -31,7 +31,10 @@ def _compiled_or_skip():
 
 @pytest.fixture(scope="module")
 def running():
-    """A real simulation of the urban corridor, stepped until it has vehicles on the road."""
+    """A real simulation of the urban corridor, stepped until it has vehicles on the road.
+
+    libsumo runs one simulation per process: the tests that use this one come before those
+    that make whole runs (which close it)."""
     s = scenario.load(REPO / "scenarios" / "urban_corridor.toml")
     session = simulation.Session(with_changes(s, end_s=400.0), None)
     session.start()
@@ -57,6 +60,19 @@ def test_both_ways_read_the_same_speeds_and_route_indices(running):
     np.testing.assert_array_equal(route, [libsumo.vehicle.getRouteIndex(ids[i]) for i in rows])
 
 
+def test_both_ways_read_the_same_lanes_and_positions(running):
+    compiled, python = _compiled_or_skip(), sc.PythonCalls(libsumo)
+    ids = list(libsumo.vehicle.getIDList())
+    rows = np.array([len(ids) - 1, 0, 3], np.int64)
+    lanes, pos = compiled.get_lanes(ids, rows)
+    assert lanes == [libsumo.vehicle.getLaneID(ids[i]) for i in rows]
+    np.testing.assert_array_equal(pos, [libsumo.vehicle.getLanePosition(ids[i]) for i in rows])
+    py_lanes, py_pos = python.get_lanes(ids, rows)
+    assert py_lanes == lanes
+    np.testing.assert_array_equal(py_pos, pos)
+    assert compiled.get_lanes(ids, np.zeros(0, np.int64))[0] == []
+
+
 def test_a_command_reaches_the_vehicles_its_rows_name(running):
     compiled = _compiled_or_skip()
     ids = list(libsumo.vehicle.getIDList())
@@ -71,7 +87,7 @@ def test_a_command_reaches_the_vehicles_its_rows_name(running):
         libsumo.vehicle.setSpeedFactor(ids[i], before[ids[i]])
 
 
-@pytest.mark.parametrize("call", ["get_speeds", "get_route_indices", "send"])
+@pytest.mark.parametrize("call", ["get_speeds", "get_route_indices", "get_lanes", "send"])
 def test_an_unknown_vehicle_is_sumos_error_not_a_crash(running, call):
     compiled = _compiled_or_skip()
     ids = ["no_such_vehicle"]
@@ -80,6 +96,8 @@ def test_an_unknown_vehicle_is_sumos_error_not_a_crash(running, call):
             compiled.get_speeds(ids)
         elif call == "get_route_indices":
             compiled.get_route_indices(ids, np.zeros(1, np.int64))
+        elif call == "get_lanes":
+            compiled.get_lanes(ids, np.zeros(1, np.int64))
         else:
             compiled.send("speed", ids, np.zeros(1, np.int64), np.ones(1))
 
@@ -137,3 +155,20 @@ def test_a_run_is_the_same_bit_for_bit_either_way(monkeypatch, name, changes):
     for key, table in python.tables.items():
         pd.testing.assert_frame_equal(table, compiled.tables[key], check_exact=True)
     assert python.stats.commands_sent == compiled.stats.commands_sent > 0
+
+
+def test_a_bad_choice_in_the_environment_is_one_line_from_the_cli(tmp_path):
+    import subprocess
+    import sys
+
+    from sumo_mobility import cli
+    env = {**os.environ, sc.ENV_VAR: "fast"}
+    run = subprocess.run([sys.executable, "-m", "sumo_mobility.cli", "run",
+                          str(REPO / "scenarios" / "paper_track.toml"), "--out",
+                          str(tmp_path / "out"), "--rerun", "off", "--no-progress"],
+                         capture_output=True, text=True, env=env, timeout=300)
+    assert run.returncode == cli.EXIT_BAD_INPUT, run.stderr
+    assert "Traceback" not in run.stderr
+    assert "SUMO_MOBILITY_CALLS='fast'" in run.stderr and "auto" in run.stderr
+    assert not (tmp_path / "out" / "travel_times.csv").exists()
+

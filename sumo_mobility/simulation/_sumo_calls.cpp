@@ -25,6 +25,8 @@ class Vehicle {
 public:
     static double getSpeed(const std::string& vehID);
     static int getRouteIndex(const std::string& vehID);
+    static std::string getLaneID(const std::string& vehID);
+    static double getLanePosition(const std::string& vehID);
     static void setSpeed(const std::string& vehID, double speed);
     static void setSpeedFactor(const std::string& vehID, double factor);
 };
@@ -158,6 +160,50 @@ PyObject* get_route_indices(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
+// get_lanes(ids, rows, pos_out): [getLaneID(ids[rows[k]]) for k], pos_out[k] =
+// getLanePosition(ids[rows[k]]), the two calls of a vehicle one after the other
+PyObject* get_lanes(PyObject*, PyObject* args) {
+    PyObject *ids_obj, *rows_obj, *out_obj;
+    if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &out_obj)) return nullptr;
+    Ids ids(ids_obj);
+    Buffer rows, out;
+    if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
+        !out.take(out_obj, "pos_out", 'd', true))
+        return nullptr;
+    const Py_ssize_t m = rows.size();
+    if (out.size() != m) {
+        PyErr_Format(PyExc_ValueError, "pos_out: %zd values for %zd rows", out.size(), m);
+        return nullptr;
+    }
+    const int64_t* r = static_cast<const int64_t*>(rows.data());
+    if (!rows_in_range(r, m, ids.size())) return nullptr;
+    double* pos = static_cast<double*>(out.data());
+    PyObject* lanes = PyList_New(m);
+    if (lanes == nullptr) return nullptr;
+    std::string id;
+    try {
+        for (Py_ssize_t k = 0; k < m; ++k) {
+            if (!ids.get(r[k], id)) {
+                Py_DECREF(lanes);
+                return nullptr;
+            }
+            const std::string lane = libsumo::Vehicle::getLaneID(id);
+            PyObject* s = PyUnicode_FromStringAndSize(lane.data(),
+                                                      static_cast<Py_ssize_t>(lane.size()));
+            if (s == nullptr) {
+                Py_DECREF(lanes);
+                return nullptr;
+            }
+            PyList_SET_ITEM(lanes, k, s);
+            pos[k] = libsumo::Vehicle::getLanePosition(id);
+        }
+    } catch (const std::exception& e) {
+        Py_DECREF(lanes);
+        return fail(e);
+    }
+    return lanes;
+}
+
 // set(ids, rows, values): setter(ids[rows[k]], values[k]), in the order of rows
 template <void (*setter)(const std::string&, double)>
 PyObject* set_each(PyObject*, PyObject* args) {
@@ -193,6 +239,9 @@ PyMethodDef methods[] = {
      "get_speeds(ids, out): out[i] = vehicle.getSpeed(ids[i])"},
     {"get_route_indices", get_route_indices, METH_VARARGS,
      "get_route_indices(ids, rows, out): out[k] = vehicle.getRouteIndex(ids[rows[k]])"},
+    {"get_lanes", get_lanes, METH_VARARGS,
+     "get_lanes(ids, rows, pos_out): the lane of each vehicle ids[rows[k]] (a list), and "
+     "pos_out[k] its position on it"},
     {"set_speeds", set_each<libsumo::Vehicle::setSpeed>, METH_VARARGS,
      "set_speeds(ids, rows, values): vehicle.setSpeed(ids[rows[k]], values[k])"},
     {"set_speed_factors", set_each<libsumo::Vehicle::setSpeedFactor>, METH_VARARGS,

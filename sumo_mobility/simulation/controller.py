@@ -133,12 +133,10 @@ class Controller:
         self.logger = None
         self._steady: dict = {}  # (model, pedal) → the chain's steady state
         # the per-vehicle calls of every step: getSpeed of each vehicle, getRouteIndex of
-        # those past their edge's end, the commands (one C++ loop each where it can be had)
+        # those past their edge's end, getLaneID and getLanePosition of those that moved
+        # on, the commands (one C++ loop each where it can be had)
         self.calls = vehicle_calls(lib)
-        # those of the few vehicles a step that moved onto a next edge, bound once
-        self._get_lane_position = sumo_call(lib, "vehicle", "getLanePosition")
-        self._get_lane_id = sumo_call(lib, "vehicle", "getLaneID")
-        # and those of each departure
+        # those of each departure, bound once
         self._departing = tuple(sumo_call(lib, "vehicle", name) for name in (
             "getTypeID", "getRoute", "getRouteIndex", "getLanePosition", "getSpeed",
             "getLaneID", "getSpeedFactor"))
@@ -461,17 +459,17 @@ class Controller:
             on, rows, r1 = self._kernels.moved_on(poll, r1, f.route_index)
             if on.size:
                 ids = list(map(f.ids.__getitem__, rows.tolist()))
-                lanes = list(map(self._get_lane_id, ids))
+                lanes, pos = self.calls.get_lanes(f.ids, rows)
                 edge = self._edges_at(ids, r1.tolist())
                 # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
                 # (a handful of vehicles a step: Python's loop, not numpy's calls)
                 on_lane = list(map(self.net.lane_edge.get, lanes, repeat(-2)))
                 if on_lane != edge:
                     stale = [k for k, (a, b) in enumerate(zip(on_lane, edge)) if a != b]
-                    rows, r1, ids, lanes, edge = self._follow_replaced_routes(
-                        rows, r1, ids, lanes, edge, stale)
+                    rows, r1, ids, lanes, pos, edge = self._follow_replaced_routes(
+                        rows, r1, ids, lanes, pos, edge, stale)
                 if rows.size:
-                    self._routes_advanced(rows, r1, ids, lanes, edge, t0, odo0)
+                    self._routes_advanced(rows, r1, ids, lanes, pos, edge, t0, odo0)
 
     def _edges_at(self, ids: list, r: list) -> list:
         """The edge index of each vehicle's route at route index ``r`` (-1 past its end)."""
@@ -481,12 +479,12 @@ class Controller:
         except IndexError:  # an index past the end of a route known: SUMO replaced it
             return [routes[v][k] if k < len(routes[v]) else -1 for v, k in zip(ids, r)]
 
-    def _follow_replaced_routes(self, rows, r1, ids, lanes, edge, stale) -> tuple:
-        """Vehicles ``rows`` (``ids``, on ``lanes``), whose route index changed to ``r1``,
-        where ``edge``, the edge at ``r1`` on the route known, isn't the lane's at
+    def _follow_replaced_routes(self, rows, r1, ids, lanes, pos, edge, stale) -> tuple:
+        """Vehicles ``rows`` (``ids``, on ``lanes`` at ``pos``), whose route index changed to
+        ``r1``, where ``edge``, the edge at ``r1`` on the route known, isn't the lane's at
         positions ``stale``: SUMO replaced their routes (a rerouting device, TraCI's
         ``changeTarget`` or ``setRoute``; route ids can't tell, SUMO reuses them).  Those
-        take their new route; returns (rows, r1, ids, lanes, edge) of the vehicles that
+        take their new route; returns (rows, r1, ids, lanes, pos, edge) of the vehicles that
         moved onto a next edge (a replaced route can renumber the current one)."""
         f = self.fleet
         for k in stale:
@@ -494,10 +492,10 @@ class Controller:
             edge[k] = self._edges_at([ids[k]], [int(r1[k])])[0]
         moved = np.flatnonzero((r1 != f.route_index[rows]) & (np.array(edge) >= 0))
         if moved.size == rows.size:
-            return rows, r1, ids, lanes, edge
+            return rows, r1, ids, lanes, pos, edge
         keep = moved.tolist()
         return (rows[moved], r1[moved], [ids[k] for k in keep], [lanes[k] for k in keep],
-                [edge[k] for k in keep])
+                pos[moved], [edge[k] for k in keep])
 
     def _take_new_route(self, i: int, vid: str, r1: int) -> None:
         """Vehicle row ``i`` drives a replaced route now, at route index ``r1``: its edge
@@ -534,13 +532,12 @@ class Controller:
         f.corridors[i] = bool(mine)
 
     def _routes_advanced(self, rows: np.ndarray, r1: np.ndarray, ids: list, lanes: list,
-                         edge: list, t0: float, odo0: np.ndarray) -> None:
-        """The fronts of vehicles ``rows`` (``ids``, on ``lanes``) moved onto route edges
-        ``r1`` (edge indices ``edge``) during the step ending now: where they entered their
-        new edge and where they leave it."""
+                         pos: np.ndarray, edge: list, t0: float, odo0: np.ndarray) -> None:
+        """The fronts of vehicles ``rows`` (``ids``, on ``lanes`` at ``pos`` [m]) moved onto
+        route edges ``r1`` (edge indices ``edge``) during the step ending now: where they
+        entered their new edge and where they leave it."""
         f, net = self.fleet, self.net
         n = len(ids)
-        pos = np.fromiter(map(self._get_lane_position, ids), float, n)
         # the lane's length (an edge's lanes may differ), or the edge's for a lane unknown
         lane_len = np.fromiter(map(net.lane_length.get, lanes,
                                    map(self._edge_length.__getitem__, edge)), float, n)

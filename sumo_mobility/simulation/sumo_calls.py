@@ -1,7 +1,8 @@
 """The controller's per-vehicle calls into SUMO, made in one C++ loop a step where it can.
 
 Every step the controller asks SUMO each running vehicle's speed, the route index of the few
-past their edge's end, and sends the commands that changed.  From Python each call pays
+past their edge's end and the lane and position of those that moved onto a next edge, and
+sends the commands that changed.  From Python each call pays
 libsumo's SWIG wrapper as well as SUMO's own work: about half of a ``getSpeed``'s cost at
 1,000 vehicles (measured by ``bench/controller_overhead.py``, which prints both).  The
 extension ``_sumo_calls`` (``_sumo_calls.cpp``, built when the package is installed) makes the
@@ -55,6 +56,8 @@ class PythonCalls:
     def __init__(self, lib):
         self._get_speed = sumo_call(lib, "vehicle", "getSpeed")
         self._get_route_index = sumo_call(lib, "vehicle", "getRouteIndex")
+        self._get_lane_id = sumo_call(lib, "vehicle", "getLaneID")
+        self._get_lane_position = sumo_call(lib, "vehicle", "getLanePosition")
         self._set = {"speed": sumo_call(lib, "vehicle", "setSpeed"),
                      "speed_factor": sumo_call(lib, "vehicle", "setSpeedFactor")}
 
@@ -66,6 +69,13 @@ class PythonCalls:
         """The route index of the vehicles ``ids[rows]``."""
         return np.fromiter(map(self._get_route_index, map(ids.__getitem__, rows.tolist())),
                            np.int64, rows.size)
+
+    def get_lanes(self, ids: list, rows: np.ndarray) -> tuple[list, np.ndarray]:
+        """The lane of each vehicle ``ids[rows]`` (a list of lane ids) and its position on
+        it [m]."""
+        which = list(map(ids.__getitem__, rows.tolist()))
+        return (list(map(self._get_lane_id, which)),
+                np.fromiter(map(self._get_lane_position, which), float, rows.size))
 
     def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray) -> None:
         """``setSpeed`` (kind "speed") or ``setSpeedFactor`` ("speed_factor") of
@@ -98,6 +108,13 @@ class CompiledCalls:
         except RuntimeError as exc:
             raise self._error(str(exc)) from None
         return out
+
+    def get_lanes(self, ids: list, rows: np.ndarray) -> tuple[list, np.ndarray]:
+        pos = np.empty(rows.size)
+        try:
+            return self._m.get_lanes(ids, rows, pos), pos
+        except RuntimeError as exc:
+            raise self._error(str(exc)) from None
 
     def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray) -> None:
         try:
