@@ -4,6 +4,8 @@ bindings, on a real simulation, and whole runs made either way, compared bit for
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pandas as pd
@@ -131,6 +133,44 @@ def test_the_environment_variable_chooses_and_a_bad_value_says_so(monkeypatch):
     assert isinstance(sc.vehicle_calls(traci), sc.PythonCalls)
 
 
+#: a process that binds the loop, then uses libraries that ship their own copies of
+#: libraries _libsumo.so also holds (GEOS in shapely, PROJ in pyproj)
+AFTER_BINDING = """
+import libsumo
+from sumo_mobility.simulation import sumo_calls as sc
+module, why = sc.compiled_module(libsumo)
+assert module is not None, why
+import pyproj, shapely
+print(round(shapely.linestrings([[0, 0], [3, 4]]).length, 6))
+print(round(pyproj.Transformer.from_crs(4326, 25832, always_xy=True).transform(12.5, 55.7)[0]))
+"""
+
+
+def test_binding_the_loop_leaves_other_libraries_alone():
+    """libsumo's symbols stay local to it: made global, shapely's next call crashed."""
+    _compiled_or_skip()
+    run = subprocess.run([sys.executable, "-c", AFTER_BINDING], capture_output=True,
+                         text=True, timeout=120)
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:])
+    length, easting = run.stdout.split()
+    assert float(length) == 5.0
+    assert 700_000 < int(easting) < 730_000  # Copenhagen in UTM zone 32N
+
+
+def test_without_the_extension_the_calls_come_from_python(monkeypatch):
+    """As on a machine with no C++ compiler, where the install leaves the extension out."""
+    import sumo_mobility.simulation as package
+    monkeypatch.setitem(sys.modules, "sumo_mobility.simulation._sumo_calls", None)
+    monkeypatch.delattr(package, "_sumo_calls", raising=False)  # imported already: forgotten
+    monkeypatch.delenv(sc.ENV_VAR, raising=False)
+    module, why = sc.compiled_module(libsumo)
+    assert module is None and "_sumo_calls" in why
+    assert isinstance(sc.vehicle_calls(libsumo), sc.PythonCalls)
+    monkeypatch.setenv(sc.ENV_VAR, "compiled")
+    with pytest.raises(SimulationError, match=r"reinstall the package"):
+        sc.vehicle_calls(libsumo)
+
+
 def _run(s, monkeypatch, choice: str):
     monkeypatch.setenv(sc.ENV_VAR, choice)
     result = simulation.run(s, None)
@@ -158,9 +198,6 @@ def test_a_run_is_the_same_bit_for_bit_either_way(monkeypatch, name, changes):
 
 
 def test_a_bad_choice_in_the_environment_is_one_line_from_the_cli(tmp_path):
-    import subprocess
-    import sys
-
     from sumo_mobility import cli
     env = {**os.environ, sc.ENV_VAR: "fast"}
     run = subprocess.run([sys.executable, "-m", "sumo_mobility.cli", "run",

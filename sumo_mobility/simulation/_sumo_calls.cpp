@@ -7,11 +7,11 @@
 // arguments in the same order as the Python loop would make (so the same results, bit for
 // bit).
 //
-// libsumo's functions are declared here, not included: only their signatures are needed,
-// and they are those of the libsumo version pyproject.toml pins.  The module resolves them
-// against the _libsumo.so Python has loaded (sumo_calls.py makes its symbols global first);
-// if they are not there, importing the module fails and the controller makes the calls from
-// Python instead.
+// The functions are not linked: sumo_calls.py looks them up in the _libsumo.so Python has
+// loaded (by their C++ names, those of the libsumo version pyproject.toml pins) and hands
+// their addresses to bind().  Making that library's symbols global instead would let them
+// stand in for other libraries' (shapely's GEOS crashed so).  A name not found there means
+// no bind(), and the controller makes the calls from Python.
 
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -20,19 +20,28 @@
 #include <exception>
 #include <string>
 
-namespace libsumo {
-class Vehicle {
-public:
-    static double getSpeed(const std::string& vehID);
-    static int getRouteIndex(const std::string& vehID);
-    static std::string getLaneID(const std::string& vehID);
-    static double getLanePosition(const std::string& vehID);
-    static void setSpeed(const std::string& vehID, double speed);
-    static void setSpeedFactor(const std::string& vehID, double factor);
-};
-}  // namespace libsumo
+#if !defined(_GLIBCXX_USE_CXX11_ABI) || !_GLIBCXX_USE_CXX11_ABI
+#error "libsumo's functions take the C++11 std::string: build with -D_GLIBCXX_USE_CXX11_ABI=1"
+#endif
 
 namespace {
+
+// libsumo's functions, as bind() was given them (libsumo::Vehicle's static members)
+struct Functions {
+    double (*getSpeed)(const std::string&);
+    int (*getRouteIndex)(const std::string&);
+    std::string (*getLaneID)(const std::string&);
+    double (*getLanePosition)(const std::string&);
+    void (*setSpeed)(const std::string&, double);
+    void (*setSpeedFactor)(const std::string&, double);
+};
+Functions sumo{};
+bool bound = false;
+
+bool check_bound() {
+    if (!bound) PyErr_SetString(PyExc_RuntimeError, "_sumo_calls: bind() libsumo's functions first");
+    return bound;
+}
 
 // A buffer argument of the given item format ('d' double, 'q' int64) and size.
 class Buffer {
@@ -108,6 +117,7 @@ bool rows_in_range(const int64_t* rows, Py_ssize_t m, Py_ssize_t n) {
 
 // get_speeds(ids, out): out[i] = getSpeed(ids[i]) for every id
 PyObject* get_speeds(PyObject*, PyObject* args) {
+    if (!check_bound()) return nullptr;
     PyObject *ids_obj, *out_obj;
     if (!PyArg_ParseTuple(args, "OO", &ids_obj, &out_obj)) return nullptr;
     Ids ids(ids_obj);
@@ -123,7 +133,7 @@ PyObject* get_speeds(PyObject*, PyObject* args) {
     try {
         for (Py_ssize_t i = 0; i < n; ++i) {
             if (!ids.get(i, id)) return nullptr;
-            o[i] = libsumo::Vehicle::getSpeed(id);
+            o[i] = sumo.getSpeed(id);
         }
     } catch (const std::exception& e) {
         return fail(e);
@@ -133,6 +143,7 @@ PyObject* get_speeds(PyObject*, PyObject* args) {
 
 // get_route_indices(ids, rows, out): out[k] = getRouteIndex(ids[rows[k]])
 PyObject* get_route_indices(PyObject*, PyObject* args) {
+    if (!check_bound()) return nullptr;
     PyObject *ids_obj, *rows_obj, *out_obj;
     if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &out_obj)) return nullptr;
     Ids ids(ids_obj);
@@ -152,7 +163,7 @@ PyObject* get_route_indices(PyObject*, PyObject* args) {
     try {
         for (Py_ssize_t k = 0; k < m; ++k) {
             if (!ids.get(r[k], id)) return nullptr;
-            o[k] = libsumo::Vehicle::getRouteIndex(id);
+            o[k] = sumo.getRouteIndex(id);
         }
     } catch (const std::exception& e) {
         return fail(e);
@@ -163,6 +174,7 @@ PyObject* get_route_indices(PyObject*, PyObject* args) {
 // get_lanes(ids, rows, pos_out): [getLaneID(ids[rows[k]]) for k], pos_out[k] =
 // getLanePosition(ids[rows[k]]), the two calls of a vehicle one after the other
 PyObject* get_lanes(PyObject*, PyObject* args) {
+    if (!check_bound()) return nullptr;
     PyObject *ids_obj, *rows_obj, *out_obj;
     if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &out_obj)) return nullptr;
     Ids ids(ids_obj);
@@ -187,7 +199,7 @@ PyObject* get_lanes(PyObject*, PyObject* args) {
                 Py_DECREF(lanes);
                 return nullptr;
             }
-            const std::string lane = libsumo::Vehicle::getLaneID(id);
+            const std::string lane = sumo.getLaneID(id);
             PyObject* s = PyUnicode_FromStringAndSize(lane.data(),
                                                       static_cast<Py_ssize_t>(lane.size()));
             if (s == nullptr) {
@@ -195,7 +207,7 @@ PyObject* get_lanes(PyObject*, PyObject* args) {
                 return nullptr;
             }
             PyList_SET_ITEM(lanes, k, s);
-            pos[k] = libsumo::Vehicle::getLanePosition(id);
+            pos[k] = sumo.getLanePosition(id);
         }
     } catch (const std::exception& e) {
         Py_DECREF(lanes);
@@ -205,8 +217,9 @@ PyObject* get_lanes(PyObject*, PyObject* args) {
 }
 
 // set(ids, rows, values): setter(ids[rows[k]], values[k]), in the order of rows
-template <void (*setter)(const std::string&, double)>
+template <void (*Functions::*setter)(const std::string&, double)>
 PyObject* set_each(PyObject*, PyObject* args) {
+    if (!check_bound()) return nullptr;
     PyObject *ids_obj, *rows_obj, *values_obj;
     if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &values_obj)) return nullptr;
     Ids ids(ids_obj);
@@ -226,7 +239,7 @@ PyObject* set_each(PyObject*, PyObject* args) {
     try {
         for (Py_ssize_t k = 0; k < m; ++k) {
             if (!ids.get(r[k], id)) return nullptr;
-            setter(id, v[k]);
+            (sumo.*setter)(id, v[k]);
         }
     } catch (const std::exception& e) {
         return fail(e);
@@ -234,7 +247,41 @@ PyObject* set_each(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
+template <typename F>
+bool address(PyObject* obj, const char* name, F& out) {
+    const unsigned long long a = PyLong_AsUnsignedLongLong(obj);
+    if (PyErr_Occurred()) return false;
+    if (a == 0) {
+        PyErr_Format(PyExc_ValueError, "bind: no address for %s", name);
+        return false;
+    }
+    out = reinterpret_cast<F>(static_cast<uintptr_t>(a));
+    return true;
+}
+
+// bind(getSpeed, getRouteIndex, getLaneID, getLanePosition, setSpeed, setSpeedFactor): the
+// addresses of libsumo::Vehicle's functions in the libsumo loaded
+PyObject* bind(PyObject*, PyObject* args) {
+    PyObject* a[6];
+    if (!PyArg_ParseTuple(args, "OOOOOO", &a[0], &a[1], &a[2], &a[3], &a[4], &a[5]))
+        return nullptr;
+    Functions f{};
+    if (!address(a[0], "getSpeed", f.getSpeed) ||
+        !address(a[1], "getRouteIndex", f.getRouteIndex) ||
+        !address(a[2], "getLaneID", f.getLaneID) ||
+        !address(a[3], "getLanePosition", f.getLanePosition) ||
+        !address(a[4], "setSpeed", f.setSpeed) ||
+        !address(a[5], "setSpeedFactor", f.setSpeedFactor))
+        return nullptr;
+    sumo = f;
+    bound = true;
+    Py_RETURN_NONE;
+}
+
 PyMethodDef methods[] = {
+    {"bind", bind, METH_VARARGS,
+     "bind(getSpeed, getRouteIndex, getLaneID, getLanePosition, setSpeed, setSpeedFactor): "
+     "the addresses of libsumo::Vehicle's functions"},
     {"get_speeds", get_speeds, METH_VARARGS,
      "get_speeds(ids, out): out[i] = vehicle.getSpeed(ids[i])"},
     {"get_route_indices", get_route_indices, METH_VARARGS,
@@ -242,9 +289,9 @@ PyMethodDef methods[] = {
     {"get_lanes", get_lanes, METH_VARARGS,
      "get_lanes(ids, rows, pos_out): the lane of each vehicle ids[rows[k]] (a list), and "
      "pos_out[k] its position on it"},
-    {"set_speeds", set_each<libsumo::Vehicle::setSpeed>, METH_VARARGS,
+    {"set_speeds", set_each<&Functions::setSpeed>, METH_VARARGS,
      "set_speeds(ids, rows, values): vehicle.setSpeed(ids[rows[k]], values[k])"},
-    {"set_speed_factors", set_each<libsumo::Vehicle::setSpeedFactor>, METH_VARARGS,
+    {"set_speed_factors", set_each<&Functions::setSpeedFactor>, METH_VARARGS,
      "set_speed_factors(ids, rows, values): vehicle.setSpeedFactor(ids[rows[k]], values[k])"},
     {nullptr, nullptr, 0, nullptr}};
 

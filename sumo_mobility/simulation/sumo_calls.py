@@ -123,20 +123,36 @@ class CompiledCalls:
             raise self._error(str(exc)) from None
 
 
+#: libsumo::Vehicle's functions the loop calls, by their C++ (Itanium ABI) names in
+#: _libsumo.so: ``static double getSpeed(const std::string&)`` and so on, in the order
+#: ``_sumo_calls.bind`` takes them
+_STRING_ARG = "ERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE"
+SYMBOLS = {name: f"_ZN7libsumo7Vehicle{len(name)}{name}{_STRING_ARG}{extra}"
+           for name, extra in (("getSpeed", ""), ("getRouteIndex", ""), ("getLaneID", ""),
+                               ("getLanePosition", ""), ("setSpeed", "d"),
+                               ("setSpeedFactor", "d"))}
+
+
 def compiled_module(lib) -> tuple:
     """(the ``_sumo_calls`` extension bound to ``lib``'s C++ functions, None), or (None, why
-    not): ``lib`` is not libsumo, or the extension is not built, or it does not match the
-    libsumo loaded."""
+    not): ``lib`` is not libsumo, or the extension is not built, or the libsumo loaded
+    lacks a function it calls."""
     path = getattr(getattr(lib, "_libsumo", None), "__file__", None)
     if path is None:  # TraCI (sumo-gui): the calls cross a socket, one at a time
         return None, f"{getattr(lib, '__name__', lib)} is not libsumo"
     try:
-        # the extension's libsumo symbols resolve against the _libsumo.so already loaded
-        # (the very library SWIG's calls reach; Python loaded it with its symbols local)
-        ctypes.CDLL(path, mode=os.RTLD_GLOBAL | getattr(os, "RTLD_NOLOAD", 0))
         from . import _sumo_calls
-    except (ImportError, OSError) as exc:
+    except ImportError as exc:
         return None, f"the extension sumo_mobility.simulation._sumo_calls: {exc}"
+    try:
+        # the very library SWIG's calls reach, already loaded (its symbols stay local:
+        # made global, they would stand in for other libraries' of the same names)
+        loaded = ctypes.CDLL(path, mode=getattr(os, "RTLD_NOLOAD", 0))
+        addresses = [ctypes.cast(getattr(loaded, symbol), ctypes.c_void_p).value
+                     for symbol in SYMBOLS.values()]
+    except (OSError, AttributeError) as exc:
+        return None, f"{path} lacks a function the loop calls: {exc}"
+    _sumo_calls.bind(*addresses)
     return _sumo_calls, None
 
 
