@@ -90,7 +90,7 @@ def main(argv=None) -> int:
 
     def sumo_speeds(self):
         f = self.fleet
-        speeds = np.fromiter(map(self._get_speed, f.ids), float, len(f))
+        speeds = self.calls.get_speeds(f.ids)
         args = (speeds, f.v_prev, f.odo, self.dt, self.ballistic)
         if way[0] == "check":
             odo = f.odo.copy()
