@@ -25,7 +25,9 @@ physics say so).
 
 Stages 4–6 run as compiled loops over the vehicles (:mod:`.step_kernels`, one per mode, each
 stage a function of its own there), with the arithmetic of the model layer's functions in
-the same order, and so does the arithmetic of stages 1–3; the calls into SUMO stay here.
+the same order, and so does the arithmetic of stages 1–3.  The calls made for every vehicle,
+or for many (stages 2, 3 and 6), go through :mod:`.sumo_calls`: one C++ loop a step where it
+is built, the same calls from Python where not; the rest stay here.
 """
 
 from __future__ import annotations

@@ -2,18 +2,19 @@
 
 Every step the controller asks SUMO each running vehicle's speed, the route index of the few
 past their edge's end and the lane and position of those that moved onto a next edge, and
-sends the commands that changed.  From Python each call pays
-libsumo's SWIG wrapper as well as SUMO's own work: about half of a ``getSpeed``'s cost at
-1,000 vehicles (measured by ``bench/controller_overhead.py``, which prints both).  The
-extension ``_sumo_calls`` (``_sumo_calls.cpp``, built when the package is installed) makes the
-same calls, in the same order and with the same arguments, from a C++ loop straight into
-libsumo's functions, so a run's results are the same bit for bit either way.
+sends the commands that changed.  From Python each call pays libsumo's SWIG wrapper as well
+as SUMO's own work: a third of the issue's call floor at 1,000 vehicles
+(``bench/controller_overhead.py`` measures the floor both ways).  The extension
+``_sumo_calls`` (``_sumo_calls.cpp``, built when the package is installed where a C++
+compiler is) makes the same calls, in the same order and with the same arguments, from a C++
+loop straight into libsumo's functions, so a run's results are the same bit for bit either
+way.
 
-:func:`vehicle_calls` gives that where it can: with libsumo (not TraCI, for sumo-gui) and
-with the extension built and matching the libsumo loaded; otherwise the same calls are made
-from Python.  The environment variable ``SUMO_MOBILITY_CALLS`` chooses: ``auto`` (the
-default), ``python`` (from Python, even where the loop is built) or ``compiled`` (the loop, or
-an error saying why it can't be had).
+:func:`vehicle_calls` gives that where it can: with libsumo (not TraCI, for sumo-gui), with
+the extension built, and with the libsumo loaded holding the functions the loop calls;
+otherwise the same calls are made from Python.  The environment variable
+``SUMO_MOBILITY_CALLS`` chooses: ``auto`` (the default), ``python`` (from Python, even where
+the loop is built) or ``compiled`` (the loop, or an error saying why it can't be had).
 """
 
 from __future__ import annotations
