@@ -47,6 +47,8 @@ bool check_bound() {
 class Buffer {
 public:
     Buffer() : ok_(false) {}
+    Buffer(const Buffer&) = delete;
+    Buffer& operator=(const Buffer&) = delete;
     ~Buffer() {
         if (ok_) PyBuffer_Release(&view_);
     }
@@ -141,28 +143,41 @@ PyObject* get_speeds(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
+// The arguments (ids, rows, array) of a call on the vehicles ids[rows[k]]: array holds a
+// value per row (of kind 'd' or 'q'; the call writes it where writable)
+struct RowArgs {
+    Ids ids{nullptr};
+    Buffer rows, array;
+    Py_ssize_t m = 0;
+    const int64_t* r = nullptr;
+
+    bool parse(PyObject* args, const char* name, char kind, bool writable) {
+        PyObject *ids_obj, *rows_obj, *array_obj;
+        if (!check_bound() || !PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &array_obj))
+            return false;
+        ids = Ids(ids_obj);
+        if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
+            !array.take(array_obj, name, kind, writable))
+            return false;
+        m = rows.size();
+        if (array.size() != m) {
+            PyErr_Format(PyExc_ValueError, "%s: %zd values for %zd rows", name, array.size(), m);
+            return false;
+        }
+        r = static_cast<const int64_t*>(rows.data());
+        return rows_in_range(r, m, ids.size());
+    }
+};
+
 // get_route_indices(ids, rows, out): out[k] = getRouteIndex(ids[rows[k]])
 PyObject* get_route_indices(PyObject*, PyObject* args) {
-    if (!check_bound()) return nullptr;
-    PyObject *ids_obj, *rows_obj, *out_obj;
-    if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &out_obj)) return nullptr;
-    Ids ids(ids_obj);
-    Buffer rows, out;
-    if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
-        !out.take(out_obj, "out", 'q', true))
-        return nullptr;
-    const Py_ssize_t m = rows.size();
-    if (out.size() != m) {
-        PyErr_Format(PyExc_ValueError, "out: %zd values for %zd rows", out.size(), m);
-        return nullptr;
-    }
-    const int64_t* r = static_cast<const int64_t*>(rows.data());
-    if (!rows_in_range(r, m, ids.size())) return nullptr;
-    int64_t* o = static_cast<int64_t*>(out.data());
+    RowArgs a;
+    if (!a.parse(args, "out", 'q', true)) return nullptr;
+    int64_t* o = static_cast<int64_t*>(a.array.data());
     std::string id;
     try {
-        for (Py_ssize_t k = 0; k < m; ++k) {
-            if (!ids.get(r[k], id)) return nullptr;
+        for (Py_ssize_t k = 0; k < a.m; ++k) {
+            if (!a.ids.get(a.r[k], id)) return nullptr;
             o[k] = sumo.getRouteIndex(id);
         }
     } catch (const std::exception& e) {
@@ -174,28 +189,15 @@ PyObject* get_route_indices(PyObject*, PyObject* args) {
 // get_lanes(ids, rows, pos_out): [getLaneID(ids[rows[k]]) for k], pos_out[k] =
 // getLanePosition(ids[rows[k]]), the two calls of a vehicle one after the other
 PyObject* get_lanes(PyObject*, PyObject* args) {
-    if (!check_bound()) return nullptr;
-    PyObject *ids_obj, *rows_obj, *out_obj;
-    if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &out_obj)) return nullptr;
-    Ids ids(ids_obj);
-    Buffer rows, out;
-    if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
-        !out.take(out_obj, "pos_out", 'd', true))
-        return nullptr;
-    const Py_ssize_t m = rows.size();
-    if (out.size() != m) {
-        PyErr_Format(PyExc_ValueError, "pos_out: %zd values for %zd rows", out.size(), m);
-        return nullptr;
-    }
-    const int64_t* r = static_cast<const int64_t*>(rows.data());
-    if (!rows_in_range(r, m, ids.size())) return nullptr;
-    double* pos = static_cast<double*>(out.data());
-    PyObject* lanes = PyList_New(m);
+    RowArgs a;
+    if (!a.parse(args, "pos_out", 'd', true)) return nullptr;
+    double* pos = static_cast<double*>(a.array.data());
+    PyObject* lanes = PyList_New(a.m);
     if (lanes == nullptr) return nullptr;
     std::string id;
     try {
-        for (Py_ssize_t k = 0; k < m; ++k) {
-            if (!ids.get(r[k], id)) {
+        for (Py_ssize_t k = 0; k < a.m; ++k) {
+            if (!a.ids.get(a.r[k], id)) {
                 Py_DECREF(lanes);
                 return nullptr;
             }
@@ -219,26 +221,13 @@ PyObject* get_lanes(PyObject*, PyObject* args) {
 // set(ids, rows, values): setter(ids[rows[k]], values[k]), in the order of rows
 template <void (*Functions::*setter)(const std::string&, double)>
 PyObject* set_each(PyObject*, PyObject* args) {
-    if (!check_bound()) return nullptr;
-    PyObject *ids_obj, *rows_obj, *values_obj;
-    if (!PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &values_obj)) return nullptr;
-    Ids ids(ids_obj);
-    Buffer rows, values;
-    if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
-        !values.take(values_obj, "values", 'd', false))
-        return nullptr;
-    const Py_ssize_t m = rows.size();
-    if (values.size() != m) {
-        PyErr_Format(PyExc_ValueError, "values: %zd values for %zd rows", values.size(), m);
-        return nullptr;
-    }
-    const int64_t* r = static_cast<const int64_t*>(rows.data());
-    if (!rows_in_range(r, m, ids.size())) return nullptr;
-    const double* v = static_cast<const double*>(values.data());
+    RowArgs a;
+    if (!a.parse(args, "values", 'd', false)) return nullptr;
+    const double* v = static_cast<const double*>(a.array.data());
     std::string id;
     try {
-        for (Py_ssize_t k = 0; k < m; ++k) {
-            if (!ids.get(r[k], id)) return nullptr;
+        for (Py_ssize_t k = 0; k < a.m; ++k) {
+            if (!a.ids.get(a.r[k], id)) return nullptr;
             (sumo.*setter)(id, v[k]);
         }
     } catch (const std::exception& e) {
@@ -297,7 +286,7 @@ PyMethodDef methods[] = {
 
 PyModuleDef module = {PyModuleDef_HEAD_INIT, "_sumo_calls",
                       "The controller's per-vehicle libsumo calls, one C++ loop a step.", -1,
-                      methods};
+                      methods, nullptr, nullptr, nullptr, nullptr};
 
 }  // namespace
 
