@@ -27,7 +27,8 @@ def _compiled_or_skip():
     if module is None:
         # CI installs a compiler with the project: there the loop must be built
         assert os.environ.get("CI") != "true", f"under CI=true the loop must be built: {why}"
-        pytest.skip(f"the compiled calls are not built here ({why})")
+        pytest.skip(f"the compiled calls are not built here ({why}); with a C++ compiler "
+                    f"(g++), python -m pip install -e . builds them; .ci/run provides one")
     return sc.CompiledCalls(libsumo, module)
 
 
