@@ -179,10 +179,16 @@ def _run(s, monkeypatch, choice: str):
     return result
 
 
+#: the urban corridor's first 15 minutes: queues at its signals, corridor traversals done
+CORRIDOR_END = ("sumo.end_s", 900)
+
+
 @pytest.mark.parametrize("name, changes", [
     ("paper_track.toml", []),  # the paper's readings: setSpeed
-    ("urban_corridor.toml", [("vehicle.preset", "paper")]),  # setSpeed, signals, corridors
-    ("urban_corridor.toml", []),  # the physical mode: setSpeedFactor on entering an edge
+    # setSpeed, signals, corridors
+    ("urban_corridor.toml", [("vehicle.preset", "paper"), CORRIDOR_END]),
+    # the physical mode: setSpeedFactor on entering an edge
+    ("urban_corridor.toml", [CORRIDOR_END]),
 ])
 def test_a_run_is_the_same_bit_for_bit_either_way(monkeypatch, name, changes):
     _compiled_or_skip()
