@@ -46,7 +46,8 @@ PRELOAD = ("numpy", "scipy", "pandas", "pandas.io.formats.csvs", "pyproj", "xml.
            "xml.sax.expatreader", "sumolib", "sumolib.net", "traci", "libsumo",
            "sumo_mobility.scenario.sweep", "sumo_mobility.simulation",
            "sumo_mobility.simulation.session", "sumo_mobility.simulation.run_folder",
-           "sumo_mobility.simulation.step_kernels", "sumo_mobility.studies.worker")
+           "sumo_mobility.simulation.step_kernels", "sumo_mobility.simulation._sumo_calls",
+           "sumo_mobility.studies.worker")
 
 #: how long the batch waits for the server to have imported everything [s]
 READY_TIMEOUT_S = 120.0
