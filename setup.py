@@ -9,7 +9,8 @@ setup(ext_modules=[Extension(
     "sumo_mobility.simulation._sumo_calls",
     sources=["sumo_mobility/simulation/_sumo_calls.cpp"],
     language="c++",
-    # libsumo's wheels take the C++11 std::string (their functions' names say __cxx11)
-    extra_compile_args=["-O2", "-std=c++17", "-D_GLIBCXX_USE_CXX11_ABI=1"],
+    # libsumo's wheels take the C++11 std::string (their functions' names say __cxx11); the
+    # odometers' arithmetic must round as numba's does, so no fused multiply-adds
+    extra_compile_args=["-O2", "-std=c++17", "-D_GLIBCXX_USE_CXX11_ABI=1", "-ffp-contract=off"],
     optional=True,
 )])

@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import inspect
 import json
 import os
 import resource
@@ -65,12 +66,15 @@ TARGET_FLOOR_X = 1.5
 TARGET_ARRAY_BYTES = 2048
 #: the controller's stage methods the profile times, grouped as printed (µs per vehicle)
 STAGES = {
-    "SUMO speeds (getSpeed, odometers)": ("sumo_speeds",),
+    # since the eighth round getRouteIndex, getLaneID and getLanePosition of the vehicles
+    # past their edge's end are read in the same pass as the speeds (sumo_speeds)
+    "SUMO's getters (getSpeed, odometers, getRouteIndex)": ("sumo_speeds",),
     "arrivals and departures": ("arrivals", "departures"),
-    "edge tracking (getRouteIndex past an edge's end)": ("track_edges",),
+    "edge tracking (onto the next edge)": ("track_edges",),
     # compiled loops (simulation/step_kernels.py): the paper's sync, pedal, step and
-    # command; the physical mode's energy booking
-    "pedal, model step / energy booking": ("paper_model", "book_energy"),
+    # command; the physical mode's energy booking and speed factors (book_energy before the
+    # eighth round: the factors then came under commands)
+    "pedal, model step / energy booking": ("paper_model", "physical_model", "book_energy"),
     "commands (setSpeed / setSpeedFactor)": ("send_speeds", "send_speed_factors"),
 }
 WRAPPED = [m for ms in STAGES.values() for m in ms] + ["step"]
@@ -177,6 +181,9 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
     compiled = getattr(ctl, "calls", None)
     compiled = compiled if getattr(compiled, "kind", "") == "compiled" else None
     kind = "speed" if preset == "paper" else "speed_factor"
+    # the loop notes each command sent in a column of the fleet's now (a checkout before
+    # that: no column)
+    noted = compiled is not None and len(inspect.signature(compiled.send).parameters) == 5
     floor_steps = [0]
     real_step = lib.simulationStep
 
@@ -204,10 +211,11 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
             else:
                 who = [v for v, _ in pairs]
                 rows, values = np.arange(len(who)), np.array([c for _, c in pairs], float)
+                note = (np.empty(len(who)),) if noted else ()
                 t0 = pc()
                 compiled.get_speeds(ids)
                 t1 = pc()
-                compiled.send(kind, who, rows, values)
+                compiled.send(kind, who, rows, values, *note)
                 t2 = pc()
             floor[f"get_s_{way}"] += t1 - t0
             floor[f"get_n_{way}"] += len(ids)
@@ -434,7 +442,7 @@ def report_size(size: int, runs: dict, targets: list) -> None:
         stage = {m: [o["stages_us"].get(m, 0.0) for o in ours] for m in WRAPPED}
         for label, methods in STAGES.items():
             x = [sum(o["stages_us"].get(m, 0.0) for m in methods) for o in ours]
-            print(f"      {label:50s} {med(x):7.3f} {spread(x)}")
+            print(f"      {label:52s} {med(x):7.3f} {spread(x)}")
         other = [o["stages_us"]["step"] - sum(o["stages_us"].get(m, 0.0)
                                               for ms in STAGES.values() for m in ms)
                  for o in ours]

@@ -12,9 +12,12 @@ way (every other step does both, untimed, and checks that):
     compaction the fleet's blocks lose the arrivals' rows: a numpy slice assignment per run
                of rows and block (before), against one compiled loop
                (``step_kernels.compact_rows``, ``Fleet.drop`` now)
-    odometers  each vehicle's distance over SUMO's step and the odometers advanced by it,
-               their values before kept: three numpy calls (before), against one compiled
-               loop (``step_kernels.odometers``, ``Controller.sumo_speeds`` now)
+    first look stage 2 and stage 3's first look (each vehicle's speed and odometer, and the
+               next edge of those past their edge's end): getSpeed from the C++ loop, then
+               three compiled loops (``step_kernels.odometers``, ``past_edge_end``,
+               ``moved_on``) and the few route-index and lane getters (before, the calls
+               of ``PythonCalls.sense`` with the loop's getSpeed), against one call of the
+               C++ loop (``CompiledCalls.sense``, ``Controller.sumo_speeds`` now)
 
 Each is timed just after SUMO's step, where the controller meets it.  Prints the median
 over the steps of each way [µs per step] and their ratio.
@@ -31,6 +34,7 @@ import statistics
 import sys
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -59,14 +63,6 @@ def slide_before(blocks: dict, gone: np.ndarray, n: int) -> None:
             at += b - a
 
 
-def odometers_before(speeds, v_prev, odo, dt, ballistic):
-    """The distances and the odometers before, as found before (``odo`` advanced in place)."""
-    odo0 = odo.copy()
-    moved = (0.5 * (speeds + v_prev) if ballistic else speeds) * dt
-    odo += moved
-    return moved, odo0
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--state-dir", type=Path, required=True)
@@ -77,32 +73,46 @@ def main(argv=None) -> int:
     from sumo_mobility import simulation
     from sumo_mobility.simulation import controller as controller_mod
     from sumo_mobility.simulation import fleet as fleet_mod
+    from sumo_mobility.simulation import sumo_calls
 
     cfg = a.state_dir / f"g{a.size}"
     session = simulation.Session(co._scenario(cfg, a.preset, cfg / "state.xml.gz", 3000), None,
                                  write=False)
     pc = time.perf_counter
-    times: dict = {f"{what} {way}": [] for what in ("rows", "compaction", "odometers")
+    times: dict = {f"{what} {way}": [] for what in ("rows", "compaction", "first look")
                    for way in ("before", "now")}
     way = ["now"]
     real_rows_of, real_drop = fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop
     real_speeds = controller_mod.Controller.sumo_speeds
+    before = {}  # the first look's calls before, made once the run has its calls
+
+    class Before(sumo_calls.PythonCalls):  # the five pieces, getSpeed from the C++ loop
+        def __init__(self, lib, compiled):
+            super().__init__(lib)
+            self.get_speeds = compiled.get_speeds
 
     def sumo_speeds(self):
-        f = self.fleet
-        speeds = self.calls.get_speeds(f.ids)
-        args = (speeds, f.v_prev, f.odo, self.dt, self.ballistic)
-        if way[0] == "check":
-            odo = f.odo.copy()
-            moved, odo0 = self._kernels.odometers(*args)
-            want = odometers_before(speeds, f.v_prev, odo, self.dt, self.ballistic)
-            if not all(map(np.array_equal, (moved, odo0, f.odo), (*want, odo))):
-                raise SystemExit("the two ways give different odometers")
-            return speeds, moved, odo0
+        f, dt, ballistic = self.fleet, self.dt, self.ballistic
+        if "calls" not in before:
+            if self.calls.kind != "compiled":
+                raise SystemExit("the first look needs the C++ loop: build the extension")
+            before["calls"] = Before(self.lib, self.calls)
+        if way[0] == "check":  # both ways, the one before on copies of the columns it writes
+            twin = SimpleNamespace(ids=f.ids, v_prev=f.v_prev, odo=f.odo.copy(),
+                                   end_odo=f.end_odo, polling=f.polling.copy(),
+                                   corridors=f.corridors, route_index=f.route_index)
+            want = before["calls"].sense(twin, dt, ballistic)
+            seen = self.calls.sense(f, dt, ballistic)
+            if not (all(np.array_equal(a, b) for a, b in zip(seen, want))
+                    and np.array_equal(f.odo, twin.odo)
+                    and np.array_equal(f.polling, twin.polling)):
+                raise SystemExit("the two ways give different first looks")
+            return seen
+        calls = before["calls"] if way[0] == "before" else self.calls
         t0 = pc()
-        moved, odo0 = (odometers_before if way[0] == "before" else self._kernels.odometers)(*args)
-        times[f"odometers {way[0]}"].append(pc() - t0)
-        return speeds, moved, odo0
+        seen = calls.sense(f, dt, ballistic)
+        times[f"first look {way[0]}"].append(pc() - t0)
+        return seen
 
     def rows_of(self, ids):
         if way[0] == "check":
@@ -167,7 +177,7 @@ def main(argv=None) -> int:
     print(f"{a.size} vehicles, {a.preset}, {a.steps} steps (a quarter each way, timed; half "
           f"checked); just after SUMO's step, "
           f"median µs per step [min–max]:")
-    for what in ("rows", "compaction", "odometers"):
+    for what in ("rows", "compaction", "first look"):
         b, n = times[f"{what} before"], times[f"{what} now"]
         print(f"  {what:10s} before {statistics.median(b) * 1e6:7.1f} [{min(b) * 1e6:.1f}–"
               f"{max(b) * 1e6:.1f}] ({len(b)} steps), now {statistics.median(n) * 1e6:7.1f} "

@@ -66,7 +66,7 @@ def test_a_vehicle_leaves_its_edge_at_the_end_of_the_lane_it_entered_on(tmp_path
 
     def observe(t, fleet, commands):
         ctl, V, lanes = session.ctl, session.lib.vehicle, session.net.lane_length
-        assert ctl.running_by_mode.tolist() == np.bincount(fleet.mode, minlength=3).tolist()
+        assert ctl.running_by_mode == np.bincount(fleet.mode, minlength=3).tolist()
         names = session.net.edges["edge_id"].to_numpy()
         for i, vid in enumerate(fleet.ids):
             edge = names[fleet.edge[i]]

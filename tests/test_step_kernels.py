@@ -285,21 +285,12 @@ def test_the_odometers_advance_by_sumos_position_update(ballistic):
 
 
 @pytest.mark.parametrize("n_gone", [1, 3, 40, 1000])
-def test_the_arrival_loops_are_the_numpy_rules(n_gone):
-    """Stage 1's loops: the running count by mode drops by the arrivals' modes, the
-    arrivals with a corridor or a series are picked out in row order, and the fleet's
-    blocks lose the rows gone, the others keeping their order."""
+def test_the_compaction_is_the_numpy_rule(n_gone):
+    """Stage 1's loop: the fleet's blocks lose the rows gone, the others keeping their
+    order."""
     rng = np.random.default_rng(n_gone)
     n = 1000
-    mode, corridors, sampled = rng.integers(0, 3, n), rng.random(n) < 0.3, rng.random(n) < 0.1
     rows = np.sort(rng.choice(n, n_gone, replace=False))
-    by_mode = np.bincount(mode, minlength=3)
-    want = by_mode - np.bincount(mode[rows], minlength=3)
-    exits, series = sk.leaving(rows, mode, corridors, sampled, by_mode)
-    np.testing.assert_array_equal(by_mode, want)
-    np.testing.assert_array_equal(exits, rows[corridors[rows]])
-    np.testing.assert_array_equal(series, rows[sampled[rows]])
-
     cap = n + 7  # the blocks have spare rows beyond the fleet's
     z, floats = rng.random((cap, 6)), rng.random((4, cap))
     ints, bools = rng.integers(0, 99, (3, cap)), rng.random((2, cap)) < 0.5
@@ -349,7 +340,7 @@ def test_warm_compiles_every_signature_a_run_uses():
     assert out.returncode == 0, out.stderr
     warm, after = json.loads(out.stdout.strip().splitlines()[-1])
     assert after == warm
-    called = ("paper_stage", "book_energy", "entering_speed_factors", "odometers",
-              "past_edge_end", "moved_on", "enter_edges", "leaving", "compact_rows")
+    called = ("paper_stage", "physical_stage", "odometers",
+              "past_edge_end", "moved_on", "enter_edges", "compact_rows")
     assert [warm[n] for n in called] == [1] * len(called)
     assert max(warm.values()) == 1

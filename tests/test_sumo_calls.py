@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -49,31 +50,56 @@ def running():
         session.close()
 
 
-def test_both_ways_read_the_same_speeds_and_route_indices(running):
+def _table(ids: list, seed: int) -> SimpleNamespace:
+    """A fleet's columns for vehicles ``ids``: some past their edge's end (some of those
+    already polling, some on a corridor's route), route indices SUMO's or not."""
+    rng = np.random.default_rng(seed)
+    n = len(ids)
+    true_route = np.array([libsumo.vehicle.getRouteIndex(v) for v in ids], np.int64)
+    return SimpleNamespace(
+        ids=ids, v_prev=rng.uniform(0, 15, n), odo=rng.uniform(0, 500, n),
+        end_odo=np.where(rng.random(n) < 0.6, 0.0, 1e9), polling=rng.random(n) < 0.3,
+        corridors=rng.random(n) < 0.5,
+        route_index=np.where(rng.random(n) < 0.5, true_route, true_route - 1))
+
+
+@pytest.mark.parametrize("ballistic", [False, True])
+def test_both_ways_sense_the_same_as_libsumos_getters(running, ballistic):
     compiled, python = _compiled_or_skip(), sc.PythonCalls(libsumo)
     ids = list(libsumo.vehicle.getIDList())
-    speeds = compiled.get_speeds(ids)
-    np.testing.assert_array_equal(speeds, python.get_speeds(ids))
-    np.testing.assert_array_equal(speeds, [libsumo.vehicle.getSpeed(v) for v in ids])
+    table = _table(ids, 7)
+    before = SimpleNamespace(**{k: np.copy(v) if k != "ids" else v
+                                for k, v in vars(table).items()})
+    twin = SimpleNamespace(**{k: np.copy(v) if k != "ids" else v
+                              for k, v in vars(table).items()})
+    dt = 0.5
+    seen = compiled.sense(table, dt, ballistic)
+    by_python = python.sense(twin, dt, ballistic)
+    for field in sc.Sensed._fields:  # both ways, the same values and the same writes
+        np.testing.assert_array_equal(getattr(seen, field), getattr(by_python, field))
+    for column in ("odo", "polling"):
+        np.testing.assert_array_equal(getattr(table, column), getattr(twin, column))
+    # and the values libsumo's getters and the odometer's rule give
+    speeds = np.array([libsumo.vehicle.getSpeed(v) for v in ids])
+    np.testing.assert_array_equal(seen.speeds, speeds)
     assert speeds.max() > 0  # moving vehicles, not a column of zeros
-    rows = np.arange(len(ids))[::-1].copy()  # any order: rows index the ids
-    route = compiled.get_route_indices(ids, rows)
-    assert route.dtype == np.int64
-    np.testing.assert_array_equal(route, python.get_route_indices(ids, rows))
-    np.testing.assert_array_equal(route, [libsumo.vehicle.getRouteIndex(ids[i]) for i in rows])
-
-
-def test_both_ways_read_the_same_lanes_and_positions(running):
-    compiled, python = _compiled_or_skip(), sc.PythonCalls(libsumo)
-    ids = list(libsumo.vehicle.getIDList())
-    rows = np.array([len(ids) - 1, 0, 3], np.int64)
-    lanes, pos = compiled.get_lanes(ids, rows)
-    assert lanes == [libsumo.vehicle.getLaneID(ids[i]) for i in rows]
-    np.testing.assert_array_equal(pos, [libsumo.vehicle.getLanePosition(ids[i]) for i in rows])
-    py_lanes, py_pos = python.get_lanes(ids, rows)
-    assert py_lanes == lanes
-    np.testing.assert_array_equal(py_pos, pos)
-    assert compiled.get_lanes(ids, np.zeros(0, np.int64))[0] == []
+    moved = (0.5 * (speeds + before.v_prev) if ballistic else speeds) * dt
+    np.testing.assert_array_equal(seen.moved, moved)
+    np.testing.assert_array_equal(seen.odo0, before.odo)
+    np.testing.assert_array_equal(table.odo, before.odo + moved)
+    past = table.odo >= before.end_odo
+    np.testing.assert_array_equal(table.polling, before.polling | past)
+    np.testing.assert_array_equal(seen.crossed,
+                                  np.flatnonzero(past & ~before.polling & before.corridors))
+    route = np.array([libsumo.vehicle.getRouteIndex(v) for v in ids], np.int64)
+    movers = np.flatnonzero(past & (route != before.route_index) & (route >= 0))
+    assert 0 < movers.size < len(ids)  # the case is neither empty nor everyone
+    np.testing.assert_array_equal(seen.movers, movers)
+    np.testing.assert_array_equal(seen.r1, route[movers])
+    assert seen.lanes == [libsumo.vehicle.getLaneID(ids[i]) for i in movers]
+    np.testing.assert_array_equal(seen.pos, [libsumo.vehicle.getLanePosition(ids[i])
+                                             for i in movers])
+    assert seen.crossed.dtype == seen.movers.dtype == seen.r1.dtype == np.int64
 
 
 def test_a_command_reaches_the_vehicles_its_rows_name(running):
@@ -82,27 +108,32 @@ def test_a_command_reaches_the_vehicles_its_rows_name(running):
     before = {v: libsumo.vehicle.getSpeedFactor(v) for v in ids}
     rows = np.array([2, 0], np.int64)
     values = np.array([0.81, 0.93])
-    compiled.send("speed_factor", ids, rows, values)
+    sent = np.full(len(ids), np.nan)
+    compiled.send("speed_factor", ids, rows, values, sent)
     assert libsumo.vehicle.getSpeedFactor(ids[2]) == 0.81
     assert libsumo.vehicle.getSpeedFactor(ids[0]) == 0.93
     assert libsumo.vehicle.getSpeedFactor(ids[1]) == before[ids[1]]  # not in rows: untouched
+    assert sent[2] == 0.81 and sent[0] == 0.93  # each noted in its row
+    assert np.isnan(np.delete(sent, [0, 2])).all()
     for i in (0, 2):
         libsumo.vehicle.setSpeedFactor(ids[i], before[ids[i]])
 
 
-@pytest.mark.parametrize("call", ["get_speeds", "get_route_indices", "get_lanes", "send"])
+@pytest.mark.parametrize("call", ["get_speeds", "sense", "send"])
 def test_an_unknown_vehicle_is_sumos_error_not_a_crash(running, call):
     compiled = _compiled_or_skip()
     ids = ["no_such_vehicle"]
     with pytest.raises(libsumo.TraCIException, match="no_such_vehicle"):
         if call == "get_speeds":
             compiled.get_speeds(ids)
-        elif call == "get_route_indices":
-            compiled.get_route_indices(ids, np.zeros(1, np.int64))
-        elif call == "get_lanes":
-            compiled.get_lanes(ids, np.zeros(1, np.int64))
+        elif call == "sense":
+            one = np.zeros(1)
+            compiled.sense(SimpleNamespace(
+                ids=ids, v_prev=one, odo=one.copy(), end_odo=one.copy(),
+                polling=np.zeros(1, bool), corridors=np.zeros(1, bool),
+                route_index=np.zeros(1, np.int64)), 1.0, False)
         else:
-            compiled.send("speed", ids, np.zeros(1, np.int64), np.ones(1))
+            compiled.send("speed", ids, np.zeros(1, np.int64), np.ones(1), np.zeros(1))
 
 
 @pytest.mark.parametrize("rows, values, error", [
@@ -115,8 +146,25 @@ def test_an_unknown_vehicle_is_sumos_error_not_a_crash(running, call):
 def test_bad_arguments_are_refused_before_any_call(running, rows, values, error):
     compiled = _compiled_or_skip()
     ids = list(libsumo.vehicle.getIDList())[:1]
+    sent = np.zeros(1)
     with pytest.raises(error):
-        compiled._m.set_speeds(ids, rows, values)
+        compiled._m.send_speeds(ids, rows, values, sent)
+    assert sent[0] == 0.0  # nothing noted
+
+
+@pytest.mark.parametrize("column, value, error", [
+    ("odo", np.zeros(2), ValueError),  # a value per vehicle
+    ("polling", np.zeros(1, np.int64), TypeError),  # bool
+    ("route_index", np.zeros(1), TypeError),  # int64
+    ("v_prev", np.zeros((1, 1)), TypeError),  # 1-d
+])
+def test_sense_refuses_a_column_of_the_wrong_shape_or_type(running, column, value, error):
+    compiled = _compiled_or_skip()
+    ids = list(libsumo.vehicle.getIDList())[:1]
+    table = _table(ids, 1)
+    setattr(table, column, value)
+    with pytest.raises(error, match=column):
+        compiled.sense(table, 1.0, False)
 
 
 def test_the_environment_variable_chooses_and_a_bad_value_says_so(monkeypatch):

@@ -4,8 +4,13 @@
 // a std::string, the call's frame and the result's boxing.  That is about half of a
 // getSpeed's 0.23 us at 1,000 vehicles, more than the controller's own arithmetic.  Here
 // the loop is C++, and each call goes straight to libsumo's C++ function, with the same
-// arguments in the same order as the Python loop would make (so the same results, bit for
-// bit).
+// arguments as the calls from Python make (so the same results, bit for bit; commands in
+// the same order).  The getters of a step are one pass over the vehicles (sense), which also does the
+// little arithmetic between them that three compiled loops did (step_kernels.odometers,
+// past_edge_end, moved_on; the calls from Python still use those): right after SUMO's step,
+// every distinct piece of work pays again for the caches SUMO emptied, one pass pays once.
+// Its arithmetic is theirs, operation for operation, with no fused multiply-adds
+// (-ffp-contract=off), so the odometers round as numba's do.
 //
 // The functions are not linked: sumo_calls.py looks them up in the _libsumo.so Python has
 // loaded (by their C++ names, those of the libsumo version pyproject.toml pins) and hands
@@ -43,7 +48,7 @@ bool check_bound() {
     return bound;
 }
 
-// A buffer argument of the given item format ('d' double, 'q' int64) and size.
+// A buffer argument of the given item format ('d' double, 'q' int64, '?' bool) and size.
 class Buffer {
 public:
     Buffer() : ok_(false) {}
@@ -58,12 +63,20 @@ public:
         ok_ = true;
         const char* f = view_.format ? view_.format : "B";
         if (*f == '<' || *f == '=' || *f == '@') ++f;
-        bool same = (kind == 'd') ? (f[0] == 'd' && f[1] == '\0')
-                                  : ((f[0] == 'q' || f[0] == 'l') && f[1] == '\0' &&
-                                     view_.itemsize == 8);
+        bool same;
+        const char* dtype;
+        if (kind == 'd') {
+            same = f[0] == 'd' && f[1] == '\0';
+            dtype = "float64";
+        } else if (kind == '?') {
+            same = f[0] == '?' && f[1] == '\0' && view_.itemsize == 1;
+            dtype = "bool";
+        } else {
+            same = (f[0] == 'q' || f[0] == 'l') && f[1] == '\0' && view_.itemsize == 8;
+            dtype = "int64";
+        }
         if (!same || view_.ndim != 1) {
-            PyErr_Format(PyExc_TypeError, "%s: a 1-d contiguous array of %s", name,
-                         kind == 'd' ? "float64" : "int64");
+            PyErr_Format(PyExc_TypeError, "%s: a 1-d contiguous array of %s", name, dtype);
             return false;
         }
         return true;
@@ -143,92 +156,164 @@ PyObject* get_speeds(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
-// The arguments (ids, rows, array) of a call on the vehicles ids[rows[k]]: array holds a
-// value per row (of kind 'd' or 'q'; the call writes it where writable)
-struct RowArgs {
-    Ids ids{nullptr};
-    Buffer rows, array;
-    Py_ssize_t m = 0;
-    const int64_t* r = nullptr;
+// The vehicle table sense() reads and writes: a value per running vehicle in each array
+struct Fleet {
+    Buffer v_prev, odo, end_odo, polling, corridors, route_index;
+    Py_ssize_t n = 0;
 
-    bool parse(PyObject* args, const char* name, char kind, bool writable) {
-        PyObject *ids_obj, *rows_obj, *array_obj;
-        if (!check_bound() || !PyArg_ParseTuple(args, "OOO", &ids_obj, &rows_obj, &array_obj))
+    bool take(PyObject* const obj[6], Py_ssize_t n_ids) {
+        if (!v_prev.take(obj[0], "v_prev", 'd', false) || !odo.take(obj[1], "odo", 'd', true) ||
+            !end_odo.take(obj[2], "end_odo", 'd', false) ||
+            !polling.take(obj[3], "polling", '?', true) ||
+            !corridors.take(obj[4], "corridors", '?', false) ||
+            !route_index.take(obj[5], "route_index", 'q', false))
             return false;
-        ids = Ids(ids_obj);
-        if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
-            !array.take(array_obj, name, kind, writable))
-            return false;
-        m = rows.size();
-        if (array.size() != m) {
-            PyErr_Format(PyExc_ValueError, "%s: %zd values for %zd rows", name, array.size(), m);
-            return false;
+        const Buffer* all[6] = {&v_prev, &odo, &end_odo, &polling, &corridors, &route_index};
+        const char* names[6] = {"v_prev", "odo", "end_odo", "polling", "corridors", "route_index"};
+        for (int k = 0; k < 6; ++k) {
+            if (all[k]->size() != n_ids) {
+                PyErr_Format(PyExc_ValueError, "%s: %zd values for %zd ids", names[k],
+                             all[k]->size(), n_ids);
+                return false;
+            }
         }
-        r = static_cast<const int64_t*>(rows.data());
-        return rows_in_range(r, m, ids.size());
+        n = n_ids;
+        return true;
     }
 };
 
-// get_route_indices(ids, rows, out): out[k] = getRouteIndex(ids[rows[k]])
-PyObject* get_route_indices(PyObject*, PyObject* args) {
-    RowArgs a;
-    if (!a.parse(args, "out", 'q', true)) return nullptr;
-    int64_t* o = static_cast<int64_t*>(a.array.data());
-    std::string id;
-    try {
-        for (Py_ssize_t k = 0; k < a.m; ++k) {
-            if (!a.ids.get(a.r[k], id)) return nullptr;
-            o[k] = sumo.getRouteIndex(id);
-        }
-    } catch (const std::exception& e) {
-        return fail(e);
-    }
-    Py_RETURN_NONE;
-}
+// sense's outputs: a value per vehicle (speeds, moved, odo0), per vehicle at most (crossed,
+// movers, their route indices r1 and lane positions pos)
+struct Sensed {
+    Buffer speeds, moved, odo0, crossed, movers, r1, pos;
 
-// get_lanes(ids, rows, pos_out): [getLaneID(ids[rows[k]]) for k], pos_out[k] =
-// getLanePosition(ids[rows[k]]), the two calls of a vehicle one after the other
-PyObject* get_lanes(PyObject*, PyObject* args) {
-    RowArgs a;
-    if (!a.parse(args, "pos_out", 'd', true)) return nullptr;
-    double* pos = static_cast<double*>(a.array.data());
-    PyObject* lanes = PyList_New(a.m);
+    bool take(PyObject* const obj[7], Py_ssize_t n) {
+        Buffer* all[7] = {&speeds, &moved, &odo0, &crossed, &movers, &r1, &pos};
+        const char* names[7] = {"speeds", "moved", "odo0", "crossed", "movers", "r1", "pos"};
+        const char kinds[7] = {'d', 'd', 'd', 'q', 'q', 'q', 'd'};
+        for (int k = 0; k < 7; ++k) {
+            if (!all[k]->take(obj[k], names[k], kinds[k], true)) return false;
+            if (all[k]->size() < n) {
+                PyErr_Format(PyExc_ValueError, "%s: room for %zd values, %zd vehicles",
+                             names[k], all[k]->size(), n);
+                return false;
+            }
+        }
+        return true;
+    }
+};
+
+// sense(ids, v_prev, odo, end_odo, polling, corridors, route_index, dt, ballistic,
+//       speeds, moved, odo0, crossed, movers, r1, pos) -> (n_crossed, lanes)
+//
+// Stage 2 and stage 3's first look, a vehicle at a time (the arithmetic of
+// step_kernels.odometers, past_edge_end and moved_on, in their order):
+// - speeds[i] = getSpeed; moved[i], the distance of SUMO's position update; odo0[i] the
+//   odometer before; odo[i] advances by it;
+// - past its edge's end: crossed lists it on getting there if its route runs a corridor
+//   (polling marks it), and getRouteIndex; moved on to a next route edge, movers and r1
+//   list it, pos its getLanePosition, and lanes (a list) its getLaneID.
+// Only getters are called, so the interleaving leaves every value as the Python calls,
+// each kind in its own pass, give it.
+PyObject* sense(PyObject*, PyObject* args) {
+    PyObject *ids_obj, *in[6], *out[7];
+    double dt;
+    int ballistic;
+    if (!check_bound() ||
+        !PyArg_ParseTuple(args, "OOOOOOOdpOOOOOOO", &ids_obj, &in[0], &in[1], &in[2], &in[3],
+                          &in[4], &in[5], &dt, &ballistic, &out[0], &out[1], &out[2], &out[3],
+                          &out[4], &out[5], &out[6]))
+        return nullptr;
+    Ids ids(ids_obj);
+    Fleet f;
+    Sensed o;
+    if (!ids.check() || !f.take(in, ids.size()) || !o.take(out, ids.size())) return nullptr;
+    const double* v_prev = static_cast<const double*>(f.v_prev.data());
+    double* odo = static_cast<double*>(f.odo.data());
+    const double* end_odo = static_cast<const double*>(f.end_odo.data());
+    bool* polling = static_cast<bool*>(f.polling.data());
+    const bool* corridors = static_cast<const bool*>(f.corridors.data());
+    const int64_t* route_index = static_cast<const int64_t*>(f.route_index.data());
+    double* speeds = static_cast<double*>(o.speeds.data());
+    double* moved = static_cast<double*>(o.moved.data());
+    double* odo0 = static_cast<double*>(o.odo0.data());
+    int64_t* crossed = static_cast<int64_t*>(o.crossed.data());
+    int64_t* movers = static_cast<int64_t*>(o.movers.data());
+    int64_t* r1 = static_cast<int64_t*>(o.r1.data());
+    double* pos = static_cast<double*>(o.pos.data());
+    PyObject* lanes = PyList_New(0);
     if (lanes == nullptr) return nullptr;
+    Py_ssize_t n_crossed = 0, n_movers = 0;
     std::string id;
     try {
-        for (Py_ssize_t k = 0; k < a.m; ++k) {
-            if (!a.ids.get(a.r[k], id)) {
+        for (Py_ssize_t i = 0; i < f.n; ++i) {
+            if (!ids.get(i, id)) {
                 Py_DECREF(lanes);
                 return nullptr;
             }
+            const double v = sumo.getSpeed(id);
+            const double d = (ballistic ? 0.5 * (v + v_prev[i]) : v) * dt;
+            speeds[i] = v;
+            moved[i] = d;
+            odo0[i] = odo[i];
+            odo[i] = odo[i] + d;
+            if (!(odo[i] >= end_odo[i])) continue;
+            if (!polling[i]) {
+                polling[i] = true;
+                if (corridors[i]) crossed[n_crossed++] = i;
+            }
+            const int64_t r = sumo.getRouteIndex(id);
+            if (r == route_index[i] || r < 0) continue;
             const std::string lane = sumo.getLaneID(id);
             PyObject* s = PyUnicode_FromStringAndSize(lane.data(),
                                                       static_cast<Py_ssize_t>(lane.size()));
-            if (s == nullptr) {
+            if (s == nullptr || PyList_Append(lanes, s) != 0) {
+                Py_XDECREF(s);
                 Py_DECREF(lanes);
                 return nullptr;
             }
-            PyList_SET_ITEM(lanes, k, s);
-            pos[k] = sumo.getLanePosition(id);
+            Py_DECREF(s);
+            movers[n_movers] = i;
+            r1[n_movers] = r;
+            pos[n_movers] = sumo.getLanePosition(id);
+            ++n_movers;
         }
     } catch (const std::exception& e) {
         Py_DECREF(lanes);
         return fail(e);
     }
-    return lanes;
+    return Py_BuildValue("nN", n_crossed, lanes);
 }
 
-// set(ids, rows, values): setter(ids[rows[k]], values[k]), in the order of rows
+// send(ids, rows, values, sent): setter(ids[rows[k]], values[k]) in the order of rows, each
+// value noted in sent[rows[k]] once SUMO has taken it
 template <void (*Functions::*setter)(const std::string&, double)>
-PyObject* set_each(PyObject*, PyObject* args) {
-    RowArgs a;
-    if (!a.parse(args, "values", 'd', false)) return nullptr;
-    const double* v = static_cast<const double*>(a.array.data());
+PyObject* send(PyObject*, PyObject* args) {
+    PyObject *ids_obj, *rows_obj, *values_obj, *sent_obj;
+    if (!check_bound() ||
+        !PyArg_ParseTuple(args, "OOOO", &ids_obj, &rows_obj, &values_obj, &sent_obj))
+        return nullptr;
+    Ids ids(ids_obj);
+    Buffer rows, values, sent;
+    if (!ids.check() || !rows.take(rows_obj, "rows", 'q', false) ||
+        !values.take(values_obj, "values", 'd', false) || !sent.take(sent_obj, "sent", 'd', true))
+        return nullptr;
+    const Py_ssize_t m = rows.size();
+    if (values.size() != m || sent.size() != ids.size()) {
+        PyErr_Format(PyExc_ValueError, "values: %zd for %zd rows; sent: %zd for %zd ids",
+                     values.size(), m, sent.size(), ids.size());
+        return nullptr;
+    }
+    const int64_t* r = static_cast<const int64_t*>(rows.data());
+    if (!rows_in_range(r, m, ids.size())) return nullptr;
+    const double* v = static_cast<const double*>(values.data());
+    double* noted = static_cast<double*>(sent.data());
     std::string id;
     try {
-        for (Py_ssize_t k = 0; k < a.m; ++k) {
-            if (!a.ids.get(a.r[k], id)) return nullptr;
+        for (Py_ssize_t k = 0; k < m; ++k) {
+            if (!ids.get(r[k], id)) return nullptr;
             (sumo.*setter)(id, v[k]);
+            noted[r[k]] = v[k];
         }
     } catch (const std::exception& e) {
         return fail(e);
@@ -273,15 +358,16 @@ PyMethodDef methods[] = {
      "the addresses of libsumo::Vehicle's functions"},
     {"get_speeds", get_speeds, METH_VARARGS,
      "get_speeds(ids, out): out[i] = vehicle.getSpeed(ids[i])"},
-    {"get_route_indices", get_route_indices, METH_VARARGS,
-     "get_route_indices(ids, rows, out): out[k] = vehicle.getRouteIndex(ids[rows[k]])"},
-    {"get_lanes", get_lanes, METH_VARARGS,
-     "get_lanes(ids, rows, pos_out): the lane of each vehicle ids[rows[k]] (a list), and "
-     "pos_out[k] its position on it"},
-    {"set_speeds", set_each<&Functions::setSpeed>, METH_VARARGS,
-     "set_speeds(ids, rows, values): vehicle.setSpeed(ids[rows[k]], values[k])"},
-    {"set_speed_factors", set_each<&Functions::setSpeedFactor>, METH_VARARGS,
-     "set_speed_factors(ids, rows, values): vehicle.setSpeedFactor(ids[rows[k]], values[k])"},
+    {"sense", sense, METH_VARARGS,
+     "sense(ids, v_prev, odo, end_odo, polling, corridors, route_index, dt, ballistic, speeds, "
+     "moved, odo0, crossed, movers, r1, pos) -> (n_crossed, lanes): getSpeed of every "
+     "vehicle, its odometer, and the next edge of those past their edge's end"},
+    {"send_speeds", send<&Functions::setSpeed>, METH_VARARGS,
+     "send_speeds(ids, rows, values, sent): vehicle.setSpeed(ids[rows[k]], values[k]), "
+     "noted in sent[rows[k]]"},
+    {"send_speed_factors", send<&Functions::setSpeedFactor>, METH_VARARGS,
+     "send_speed_factors(ids, rows, values, sent): vehicle.setSpeedFactor(ids[rows[k]], "
+     "values[k]), noted in sent[rows[k]]"},
     {nullptr, nullptr, 0, nullptr}};
 
 PyModuleDef module = {PyModuleDef_HEAD_INIT, "_sumo_calls",

@@ -49,7 +49,7 @@ from . import corridors as corr
 from .errors import SimulationError
 from .fleet import PAPER, PHYSICAL, SUMO, Fleet
 from .net_arrays import NetArrays
-from .sumo_calls import sumo_call, vehicle_calls
+from .sumo_calls import Sensed, sumo_call, vehicle_calls
 
 #: speedMode bits: 0 safe speed, 2 maximum deceleration, 3 right of way, 4 brake for red
 #: lights; speed limits are kept (bit 6 off).  SUMO's safe speed also bounds each step's
@@ -128,7 +128,7 @@ class Controller:
                        for k in ("distance_m", "time_s", "wheel_J", "roughness_J", "fuel_l")}
         self._energy_flat = {k: a.reshape(-1) for k, a in self.energy.items()}  # views
         self.driven_by = dict.fromkeys(MODE_NAMES, 0)  # departures by who drives them
-        self.running_by_mode = np.zeros(3, np.int64)  # the fleet's vehicles by who drives them
+        self.running_by_mode = [0, 0, 0]  # the fleet's vehicles by who drives them
         self.record = False  # keep this step's commands for the observers
         self.sent: list[tuple[str, str, float]] = []  # (kind, vehicle, value) this step
         self.ballistic = False
@@ -173,8 +173,9 @@ class Controller:
         n_old = len(f)
         speeds = moved = np.empty(0)
         if n_old:
-            speeds, moved, odo0 = self.sumo_speeds()
-            self.track_edges(t_state - dt, odo0)
+            seen = self.sumo_speeds()
+            speeds, moved = seen.speeds, seen.moved
+            self.track_edges(t_state - dt, seen)
         if departed:
             self.departures(departed, t_state)
         f = self.fleet
@@ -397,15 +398,19 @@ class Controller:
         """Arrived vehicles leave the fleet; a corridor they left the network on is exited."""
         f = self.fleet
         rows = f.rows_of(ids)
-        exits, series = self._kernels.leaving(rows, f.mode, f.corridors, f.sampled,
-                                              self.running_by_mode)
-        for i in exits.tolist():  # only a corridor's vehicle has exits
-            self._exit_on_arrival(i, t0)
-        if self.logger is not None:
-            for i in series.tolist():
-                self.logger.flush_series(f.ids[i])
         routes, route_corridors, types, trav = (self.routes, self.route_corridors, self.types,
                                                 self.trav)
+        # a step's handful, in row order: Python's lookups, not a compiled loop's call
+        count, info = self.running_by_mode, self.type_info
+        for i in rows.tolist():
+            vid = f.ids[i]
+            count[info[types[vid]][0]] -= 1
+            if route_corridors.get(vid):  # only a corridor's vehicle has exits
+                self._exit_on_arrival(i, t0)
+        if self.logger is not None:
+            for i in rows.tolist():
+                if f.sampled[i]:
+                    self.logger.flush_series(f.ids[i])
         for vid in ids:
             routes.pop(vid, None)
             types.pop(vid, None)
@@ -433,45 +438,40 @@ class Controller:
                 self.trav.exit(vid, ci, t0 + min(max(frac, 0.0), 1.0) * self.dt, f.end_odo[i])
 
     # -- 2. SUMO's speeds ----------------------------------------------------------------
-    def sumo_speeds(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def sumo_speeds(self) -> Sensed:
         """Each running vehicle's speed after SUMO's step [m/s], the distance it moved [m]
-        (SUMO's own position update) and its odometer before [m]; the odometers advance by
-        it (one compiled loop, ``step_kernels.odometers``)."""
-        f = self.fleet
-        speeds = self.calls.get_speeds(f.ids)
-        moved, odo0 = self._kernels.odometers(speeds, f.v_prev, f.odo, self.dt, self.ballistic)
-        return speeds, moved, odo0
+        (SUMO's own position update) and its odometer before [m], the odometers advanced;
+        and stage 3's first look: who is past its edge's end, and of those who moved on to
+        a next route edge, and onto which lane (``sumo_calls``' ``sense``, one C++ loop
+        where it is built)."""
+        return self.calls.sense(self.fleet, self.dt, self.ballistic)
 
     # -- 3. the edge, and the IRI, under each vehicle -------------------------------------
-    def track_edges(self, t0: float, odo0: np.ndarray) -> None:
-        """Move each vehicle past the end of its edge onto its next one (``getRouteIndex``
-        only for those), dating corridor entries and exits within the step."""
-        f = self.fleet
-        # the vehicles polling are exactly those past their edge's end: a vehicle starts
-        # polling there and stops only when its next edge (and end) is known
-        poll, crossed = self._kernels.past_edge_end(f.odo, f.end_odo, f.polling, f.corridors)
-        for i in crossed.tolist():  # a corridor's last edge left
+    def track_edges(self, t0: float, seen: Sensed) -> None:
+        """Move the vehicles SUMO moved on to a next route edge onto it, dating corridor
+        entries and exits within the step (``seen``: what :meth:`sumo_speeds` found)."""
+        f, odo0 = self.fleet, seen.odo0
+        # a vehicle starts polling getRouteIndex at its edge's end and stops only when its
+        # next edge (and end) is known
+        for i in seen.crossed.tolist():  # a corridor's last edge left
             vid = f.ids[i]
             for ci, _k0, k1 in self.route_corridors[vid]:
                 if f.route_index[i] == k1:
                     self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i],
                                                           f.odo[i]), f.end_odo[i])
-        if poll.size:
-            r1 = self.calls.get_route_indices(f.ids, poll)
-            on, rows, r1 = self._kernels.moved_on(poll, r1, f.route_index)
-            if on.size:
-                ids = list(map(f.ids.__getitem__, rows.tolist()))
-                lanes, pos = self.calls.get_lanes(f.ids, rows)
-                edge = self._edges_at(ids, r1.tolist())
-                # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
-                # (a handful of vehicles a step: Python's loop, not numpy's calls)
-                on_lane = list(map(self.net.lane_edge.get, lanes, repeat(-2)))
-                if on_lane != edge:
-                    stale = [k for k, (a, b) in enumerate(zip(on_lane, edge)) if a != b]
-                    rows, r1, ids, lanes, pos, edge = self._follow_replaced_routes(
-                        rows, r1, ids, lanes, pos, edge, stale)
-                if rows.size:
-                    self._routes_advanced(rows, r1, ids, lanes, pos, edge, t0, odo0)
+        rows, r1, lanes, pos = seen.movers, seen.r1, seen.lanes, seen.pos
+        if rows.size:
+            ids = list(map(f.ids.__getitem__, rows.tolist()))
+            edge = self._edges_at(ids, r1.tolist())
+            # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
+            # (a handful of vehicles a step: Python's loop, not numpy's calls)
+            on_lane = list(map(self.net.lane_edge.get, lanes, repeat(-2)))
+            if on_lane != edge:
+                stale = [k for k, (a, b) in enumerate(zip(on_lane, edge)) if a != b]
+                rows, r1, ids, lanes, pos, edge = self._follow_replaced_routes(
+                    rows, r1, ids, lanes, pos, edge, stale)
+            if rows.size:
+                self._routes_advanced(rows, r1, ids, lanes, pos, edge, t0, odo0)
 
     def _edges_at(self, ids: list, r: list) -> list:
         """The edge index of each vehicle's route at route index ``r`` (-1 past its end)."""
@@ -632,8 +632,7 @@ class Controller:
         """Send ``value`` to the vehicles of rows ``which`` (``kind``: "speed", setSpeed, or
         "speed_factor", setSpeedFactor), noting it in the fleet's ``sent_col``."""
         ids = self.fleet.ids
-        self.calls.send(kind, ids, which, value)
-        sent_col[which] = value
+        self.calls.send(kind, ids, which, value, sent_col)
         if self.record:
             self.sent += [(kind, ids[i], c) for i, c in zip(which.tolist(), value.tolist())]
         return which.size
@@ -646,38 +645,39 @@ class Controller:
         roughness and grade of the edge (a speed factor, sent on entering an edge).
         SUMO keeps everything else: acceleration, sigma, car-following, lane changes.
         """
-        rows = self._row_index(rows)
-        self.book_energy(rows, speeds, moved)
-        return self.send_speed_factors(rows)
+        which, value = self.physical_model(self._row_index(rows), speeds, moved)
+        return self.send_speed_factors(which, value)
 
-    def book_energy(self, rows: np.ndarray, speeds: np.ndarray, moved: np.ndarray) -> None:
-        """The road load of the step SUMO made (``roadload.step_energy_J``), booked per edge
-        and class; each vehicle's mean tractive force over it [N] and the pedal whose
-        steady force that is (one compiled loop, ``step_kernels.book_energy``)."""
+    def physical_model(self, rows: np.ndarray, speeds: np.ndarray, moved: np.ndarray) -> tuple:
+        """For fleet rows ``rows``, in one compiled loop (``step_kernels.physical_stage``):
+
+        - the road load of the step SUMO made (``roadload.step_energy_J``), booked per edge
+          and class; each vehicle's mean tractive force over it [N] and the pedal whose
+          steady force that is (``step_kernels.book_energy``);
+        - the speed factor of each vehicle entering an edge (``step_kernels.
+          entering_speed_factors``): the speed SUMO would choose there, min(vType maxSpeed,
+          limit × speedFactor), kept as the driver's share of it on this roughness
+          (``roadload.speed_factor_of``), and no higher than the speed the vehicle's power
+          can hold on this edge's roughness and grade (``roadload.top_speed_m_s``).  Where
+          neither binds (a good road, a grade the engine takes) the vehicle's own factor
+          stays.
+
+        Returns (the rows whose speed factor changed, their factors)."""
         f, t, acc, road = self.fleet, self.phys_terms, self._energy_flat, self.road
-        self._kernels.book_energy(
+        return self._kernels.physical_stage(
             rows, speeds, moved, f.v_prev, f.edge, f.model, t[0], t[1], t[2], road.mass_kg,
             road.crr_per_iri, road.crr_v2_per_iri_s2_m2, self.phys_wheel_J_per_l,
             self.phys_gain, self.phys_class, len(VEHICLE_CLASSES), self.s.step_length_s,
             self.s.pedal_max_N, acc["distance_m"], acc["time_s"], acc["wheel_J"],
-            acc["roughness_J"], acc["fuel_l"], f.ft, f.pedal)
+            acc["roughness_J"], acc["fuel_l"], f.ft, f.pedal, f.sf_edge, f.speed_factor,
+            f.sf_sent, f.v_max, self.net.speed, *self.phys_speed_terms, self.phys_top,
+            SPEED_FACTOR_TOLERANCE)
 
-    def send_speed_factors(self, rows: np.ndarray) -> int:
-        """Send each vehicle entering an edge the speed factor of that edge's roughness.
-
-        The speed SUMO would choose there, min(vType maxSpeed, limit × speedFactor), is
-        kept as the driver's share of it on this roughness (``roadload.speed_factor_of``),
-        and no higher than the speed the vehicle's power can hold on this edge's roughness
-        and grade (``roadload.top_speed_m_s``).  Where neither binds (a good road, a grade
-        the engine takes) the vehicle's own factor stays.
-        """
-        f = self.fleet
-        which, value = self._kernels.entering_speed_factors(
-            rows, f.edge, f.sf_edge, f.speed_factor, f.sf_sent, f.v_max, f.model,
-            self.net.speed, *self.phys_speed_terms, self.phys_top, SPEED_FACTOR_TOLERANCE)
+    def send_speed_factors(self, which: np.ndarray, value: np.ndarray) -> int:
+        """``setSpeedFactor`` to the vehicles of rows ``which`` (it persists in SUMO)."""
         if not which.size:
             return 0
-        return self._send(which, value, f.sf_sent, "speed_factor")
+        return self._send(which, value, self.fleet.sf_sent, "speed_factor")
 
     def energy_table(self) -> pd.DataFrame:
         """Per edge and physical class: vehicle-km, vehicle-hours (the steps a vehicle of

@@ -7,10 +7,11 @@ when run again; on other arrays, with the code warm and the data cold, 35 µs). 
 with numpy, the paper stage made about 50 numpy calls a step and the physical stage about 35
 (counted in the code these loops replace): at 1,000 vehicles, a large part of what the
 controller added beyond its calls into SUMO.  One compiled loop per stage pays it once.
-Stage 1 has two loops (the arrivals leave the counts, the fleet's blocks close the gaps),
-stage 2 one (the odometers).  Stage 3 (the edge under each vehicle) keeps its calls into
-SUMO in Python, between three small loops: who is past its edge's end, whose route index
-moved on, where they entered.
+Stage 1 has one loop (the fleet's blocks close the arrivals' gaps).  Where the C++ loop of
+``sumo_calls`` is built, it also does stage 2 and stage 3's first look (the odometers, who is
+past its edge's end, whose route index moved on) beside its getters; the calls from Python
+use three loops here for them (:func:`odometers`, :func:`past_edge_end`, :func:`moved_on`),
+with the same arithmetic.  Then one loop dates where the movers entered their new edge.
 
 Each kernel does exactly the arithmetic of the numpy functions it replaces, in the same
 order (so the same values, bit for bit; ``tests/test_step_kernels.py`` checks each against
@@ -142,25 +143,6 @@ def enter_edges(rows, r1, edge, pos, lane_len, odo, corridors, route_index, edge
             with_corridor[m] = k
             m += 1
     return with_corridor[:m], r0_out, entry_out
-
-
-@njit(cache=True)
-def leaving(rows, mode, corridors, sampled, by_mode):
-    """Stage 1, the arrivals at ``rows``: the running count of each mode drops
-    (``by_mode``, in place); returns the rows whose route runs a corridor (exits may be
-    due) and the rows that log a time series."""
-    with_corridor = np.empty(rows.size, np.int64)
-    with_series = np.empty(rows.size, np.int64)
-    m = s = 0
-    for i in rows:
-        by_mode[mode[i]] -= 1
-        if corridors[i]:
-            with_corridor[m] = i
-            m += 1
-        if sampled[i]:
-            with_series[s] = i
-            s += 1
-    return with_corridor[:m], with_series[:s]
 
 
 @njit(cache=True)
@@ -342,6 +324,23 @@ def entering_speed_factors(rows, edge, sf_edge, speed_factor, sf_sent, v_max, mo
     return out_rows[:n_out], out_sf[:n_out]
 
 
+@njit(cache=True)
+def physical_stage(rows, speeds, moved, v_prev, edge, model, load_a, load_b, load_k, mass_kg,
+                   crr_per_iri, crr_v2, wheel_J_per_l, gain, cls, n_cls, step_s, max_N,
+                   distance_m, time_s, wheel_J, roughness_J, fuel_l, ft_col, pedal_col,
+                   sf_edge, speed_factor, sf_sent, v_max, net_speed, rougher, field, vrough,
+                   top, tol):
+    """The physical mode's stage for fleet rows ``rows``: :func:`book_energy`, then
+    :func:`entering_speed_factors` (the two write different columns), in one call: right
+    after SUMO's step a call costs more than either loop.  Returns (rows to send, their
+    speed factors)."""
+    book_energy(rows, speeds, moved, v_prev, edge, model, load_a, load_b, load_k, mass_kg,
+                crr_per_iri, crr_v2, wheel_J_per_l, gain, cls, n_cls, step_s, max_N,
+                distance_m, time_s, wheel_J, roughness_J, fuel_l, ft_col, pedal_col)
+    return entering_speed_factors(rows, edge, sf_edge, speed_factor, sf_sent, v_max, model,
+                                  net_speed, rougher, field, vrough, top, tol)
+
+
 def warm() -> None:
     """Compile (or load from the cache) every kernel for the types a run passes it, on a
     one-vehicle fleet: a fork server calls this before its first fork, so that no run pays
@@ -362,9 +361,13 @@ def warm() -> None:
     entering_speed_factors(i1, i1, np.full(1, -1), np.ones(1), np.full(1, np.nan), np.ones(1),
                            i1, net, np.zeros((1, 1), np.bool_), t.copy() + 1, t + 1, t + 1,
                            1e-9)
+    physical_stage(i1, f1, f1.copy(), f1.copy(), i1, i1, t, t.copy(), t.copy(), np.ones(1),
+                   f1, f1.copy(), np.ones(1), np.ones(1), i1, 1, 1.0, 1.0, f1.copy(),
+                   f1.copy(), f1.copy(), f1.copy(), f1.copy(), f1.copy(), f1.copy(),
+                   np.full(1, -1), np.ones(1), np.full(1, np.nan), np.ones(1), net,
+                   np.zeros((1, 1), np.bool_), t.copy() + 1, t + 1, t + 1, 1e-9)
     b1 = np.zeros(1, np.bool_)
     odometers(f1, f1.copy(), f1.copy(), 1.0, False)
-    leaving(i1, i1.copy(), b1, b1.copy(), np.zeros(3, np.int64))
     compact_rows(z, np.zeros((1, 1)), np.zeros((1, 1), np.int64), np.zeros((1, 1), np.bool_),
                  i1.copy(), 1)
     past_edge_end(f1, f1.copy(), b1, b1.copy())

@@ -6,9 +6,15 @@ sends the commands that changed.  From Python each call pays libsumo's SWIG wrap
 as SUMO's own work: a third of the issue's call floor at 1,000 vehicles
 (``bench/controller_overhead.py`` measures the floor both ways).  The extension
 ``_sumo_calls`` (``_sumo_calls.cpp``, built when the package is installed where a C++
-compiler is) makes the same calls, in the same order and with the same arguments, from a C++
-loop straight into libsumo's functions, so a run's results are the same bit for bit either
-way.
+compiler is) makes the same calls, with the same arguments, from a C++ loop straight into
+libsumo's functions, so a run's results are the same bit for bit either way.
+
+The loop also does the little arithmetic between the getters (each vehicle's odometer, and
+whether it is past its edge's end), so that the step's first look at its vehicles is one
+call: :meth:`CompiledCalls.sense`.  Right after SUMO's step, each distinct piece of work
+pays for caches SUMO has emptied (``bench/cold_after_step.py``), so one call costs less than
+the five it replaces (``step_kernels.odometers``, ``past_edge_end`` and ``moved_on``, and
+two kinds of getter).  :meth:`PythonCalls.sense` is those five, and gives the same values.
 
 :func:`vehicle_calls` gives that where it can: with libsumo (not TraCI, for sumo-gui), with
 the extension built, and with the libsumo loaded holding the functions the loop calls;
@@ -23,6 +29,7 @@ import ctypes
 import logging
 import os
 from collections import deque
+from typing import NamedTuple
 
 import numpy as np
 
@@ -49,6 +56,19 @@ def _drain(calls) -> None:
     deque(calls, maxlen=0)
 
 
+class Sensed(NamedTuple):
+    """What the step's first look at its vehicles found (:meth:`PythonCalls.sense`)."""
+
+    speeds: np.ndarray  #: each vehicle's speed after SUMO's step [m/s]
+    moved: np.ndarray  #: the distance SUMO's position update moved it [m]
+    odo0: np.ndarray  #: its odometer before the step [m]
+    crossed: np.ndarray  #: rows that got past their edge's end, on a corridor's route
+    movers: np.ndarray  #: rows that moved on to a next route edge
+    r1: np.ndarray  #: their route indices now
+    lanes: list  #: their lanes (lane ids)
+    pos: np.ndarray  #: their positions on them [m]
+
+
 class PythonCalls:
     """The calls from Python, one binding call per vehicle (libsumo's or TraCI's)."""
 
@@ -61,27 +81,40 @@ class PythonCalls:
         self._get_lane_position = sumo_call(lib, "vehicle", "getLanePosition")
         self._set = {"speed": sumo_call(lib, "vehicle", "setSpeed"),
                      "speed_factor": sumo_call(lib, "vehicle", "setSpeedFactor")}
+        # here, not at the top: numba's import takes most of a second (step_kernels)
+        from . import step_kernels
+        self._kernels = step_kernels
 
     def get_speeds(self, ids: list) -> np.ndarray:
         """Each vehicle's speed [m/s], in the order of ``ids``."""
         return np.fromiter(map(self._get_speed, ids), float, len(ids))
 
-    def get_route_indices(self, ids: list, rows: np.ndarray) -> np.ndarray:
-        """The route index of the vehicles ``ids[rows]``."""
-        return np.fromiter(map(self._get_route_index, map(ids.__getitem__, rows.tolist())),
-                           np.int64, rows.size)
+    def sense(self, fleet, dt: float, ballistic: bool) -> Sensed:
+        """Stage 2 and stage 3's first look: each vehicle's speed (``getSpeed``), the distance
+        SUMO's position update moved it and its odometer, advanced (``fleet.odo``); of those
+        past their edge's end (marked ``fleet.polling``) the route index (``getRouteIndex``),
+        and of those that moved on to a next route edge the lane and position
+        (``getLaneID``, ``getLanePosition``)."""
+        f, k = fleet, self._kernels
+        ids = f.ids
+        speeds = self.get_speeds(ids)
+        moved, odo0 = k.odometers(speeds, f.v_prev, f.odo, dt, ballistic)
+        poll, crossed = k.past_edge_end(f.odo, f.end_odo, f.polling, f.corridors)
+        r1 = np.fromiter(map(self._get_route_index, map(ids.__getitem__, poll.tolist())),
+                         np.int64, poll.size)
+        _at, movers, r1 = k.moved_on(poll, r1, f.route_index)
+        which = list(map(ids.__getitem__, movers.tolist()))
+        lanes = list(map(self._get_lane_id, which))
+        pos = np.fromiter(map(self._get_lane_position, which), float, movers.size)
+        return Sensed(speeds, moved, odo0, crossed, movers, r1, lanes, pos)
 
-    def get_lanes(self, ids: list, rows: np.ndarray) -> tuple[list, np.ndarray]:
-        """The lane of each vehicle ``ids[rows]`` (a list of lane ids) and its position on
-        it [m]."""
-        which = list(map(ids.__getitem__, rows.tolist()))
-        return (list(map(self._get_lane_id, which)),
-                np.fromiter(map(self._get_lane_position, which), float, rows.size))
-
-    def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray) -> None:
+    def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray,
+             sent: np.ndarray) -> None:
         """``setSpeed`` (kind "speed") or ``setSpeedFactor`` ("speed_factor") of
-        ``values[k]`` to vehicle ``ids[rows[k]]``, in the order of ``rows``."""
+        ``values[k]`` to vehicle ``ids[rows[k]]``, in the order of ``rows``; each value
+        noted in ``sent[rows[k]]``."""
         _drain(map(self._set[kind], map(ids.__getitem__, rows.tolist()), values.tolist()))
+        sent[rows] = values
 
 
 class CompiledCalls:
@@ -92,7 +125,7 @@ class CompiledCalls:
 
     def __init__(self, lib, module):
         self._m, self._error = module, lib.TraCIException
-        self._set = {"speed": module.set_speeds, "speed_factor": module.set_speed_factors}
+        self._send = {"speed": module.send_speeds, "speed_factor": module.send_speed_factors}
 
     def get_speeds(self, ids: list) -> np.ndarray:
         out = np.empty(len(ids))
@@ -102,24 +135,26 @@ class CompiledCalls:
             raise self._error(str(exc)) from None
         return out
 
-    def get_route_indices(self, ids: list, rows: np.ndarray) -> np.ndarray:
-        out = np.empty(rows.size, np.int64)
+    def sense(self, fleet, dt: float, ballistic: bool) -> Sensed:
+        f = fleet
+        n = len(f.ids)
+        values, rows = np.empty((4, n)), np.empty((3, n), np.int64)  # two allocations
+        speeds, moved, odo0, pos = values
+        crossed, movers, r1 = rows
         try:
-            self._m.get_route_indices(ids, rows, out)
+            n_crossed, lanes = self._m.sense(
+                f.ids, f.v_prev, f.odo, f.end_odo, f.polling, f.corridors, f.route_index,
+                dt, ballistic, speeds, moved, odo0, crossed, movers, r1, pos)
         except RuntimeError as exc:
             raise self._error(str(exc)) from None
-        return out
+        m = len(lanes)
+        return Sensed(speeds, moved, odo0, crossed[:n_crossed], movers[:m], r1[:m], lanes,
+                      pos[:m])
 
-    def get_lanes(self, ids: list, rows: np.ndarray) -> tuple[list, np.ndarray]:
-        pos = np.empty(rows.size)
+    def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray,
+             sent: np.ndarray) -> None:
         try:
-            return self._m.get_lanes(ids, rows, pos), pos
-        except RuntimeError as exc:
-            raise self._error(str(exc)) from None
-
-    def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray) -> None:
-        try:
-            self._set[kind](ids, rows, values)
+            self._send[kind](ids, rows, values, sent)
         except RuntimeError as exc:
             raise self._error(str(exc)) from None
 
