@@ -2,6 +2,7 @@
 
 Run: python bench/batch_scaling.py [--runs 200] [--end-s 200] [--repeats 5]
                                    [--spawn-runs 10] [--scenario scenarios/paper_track.toml]
+                                   [--compare /path/to/other/checkout]
 
 The sweep is --runs runs of the paper track (scenarios/paper_track.toml, --end-s simulated
 seconds, seeds 1..N), each run in a process of its own as ``sumo-mobility batch`` runs it:
@@ -21,6 +22,12 @@ Printed per configuration: the median over the repeats (and the [min-max] spread
 - the CPU time per run of all the batch's processes (batch, fork server, runs): the work,
   whatever else the machine does;
 - the machine's 1-minute load average before and after each batch.
+
+``--compare TREE`` also runs the 1- and 2-process batches with another checkout's package,
+interleaved with this one's in every repeat, and prints them beside, with the ratio of
+runs per second now/before paired by repeat (no target).  Last, the cost of a fork of a
+process that holds what the fork server imports (the fork, and the fork with the child's
+exit and its reaping; medians of 20), which every run pays.
 
 ``TARGET startup_per_run`` is the larger of the 1- and 2-process medians; ``TARGET
 speedup_2_processes`` is the median over the repeats of (runs/s on 2) / (runs/s on 1), the
@@ -57,6 +64,8 @@ def make_sweep(d: Path, scenario: Path, runs: int, end_s: float) -> Path:
 
 def child(args) -> int:
     """One batch, in this fresh process: prints its figures as one JSON line."""
+    if args.tree:  # another checkout's package (its fork server gets it by PYTHONPATH)
+        sys.path.insert(0, args.tree)
     from sumo_mobility.studies import batch
     with tempfile.TemporaryDirectory(prefix="scaling_") as tmp:
         sweep = make_sweep(Path(tmp), Path(args.scenario).resolve(), args.runs, args.end_s)
@@ -88,11 +97,41 @@ def _cpu() -> float:
                                                  resource.getrusage(resource.RUSAGE_CHILDREN)))
 
 
-def one(mode: str, jobs: int, runs: int, args) -> dict:
+def fork_cost() -> dict:
+    """In this fresh process: the imports of the fork server, then 20 forks timed."""
+    import gc
+    import importlib
+
+    from sumo_mobility.simulation import step_kernels
+    from sumo_mobility.studies import forkserver
+    for name in forkserver.PRELOAD:
+        importlib.import_module(name)
+    step_kernels.warm()
+    gc.collect()
+    gc.freeze()
+    fork, whole = [], []
+    for _ in range(20):
+        t0 = time.perf_counter()
+        pid = os.fork()
+        if pid == 0:
+            os._exit(0)
+        t1 = time.perf_counter()
+        os.waitpid(pid, 0)
+        fork.append(t1 - t0)
+        whole.append(time.perf_counter() - t0)
+    with open("/proc/self/statm") as f:
+        rss = int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+    return {"fork_s": statistics.median(fork), "whole_s": statistics.median(whole),
+            "rss_mb": rss / 2**20}
+
+
+def one(mode: str, jobs: int, runs: int, args, tree: str | None = None) -> dict:
     cmd = [sys.executable, __file__, "--child", mode, "--jobs", str(jobs), "--runs", str(runs),
            "--end-s", str(args.end_s), "--scenario", args.scenario]
+    if tree:
+        cmd += ["--tree", tree]
     p = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ,
-                       "PYTHONPATH": str(HERE.parent)})
+                       "PYTHONPATH": tree or str(HERE.parent)})
     if p.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{p.stderr[-3000:]}")
     return json.loads(p.stdout.strip().splitlines()[-1])
@@ -110,28 +149,37 @@ def main(argv=None) -> int:
     ap.add_argument("--spawn-runs", type=int, default=10,
                     help="runs of the spawn path's batch, for the figure before (0: none)")
     ap.add_argument("--scenario", default=str(HERE.parent / "scenarios" / "paper_track.toml"))
-    ap.add_argument("--child", choices=["fork", "spawn"])
+    ap.add_argument("--compare", type=Path, help="another checkout, run interleaved")
+    ap.add_argument("--child", choices=["fork", "spawn", "fork-cost"])
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--tree", help=argparse.SUPPRESS)  # a child's checkout (--compare)
     args = ap.parse_args(argv)
+    if args.child == "fork-cost":
+        print(json.dumps(fork_cost()))
+        return 0
     if args.child:
         args.mode = args.child
         return child(args)
 
     configs = [("fork", 1, args.runs), ("fork", 2, args.runs)]
+    before = [("fork", 1, args.runs, "before"), ("fork", 2, args.runs, "before")] \
+        if args.compare else []
     if args.spawn_runs:
         configs.append(("spawn", 1, args.spawn_runs))
-    res: dict = {c: [] for c in configs}
+    res: dict = {c: [] for c in configs + before}
     t_all = time.perf_counter()
     for rep in range(args.repeats):
-        k = rep % len(configs)
-        for c in configs[k:] + configs[:k]:  # the order rotates from repeat to repeat
-            res[c].append(one(*c, args))
+        every = configs + before
+        k = rep % len(every)
+        for c in every[k:] + every[:k]:  # the order rotates from repeat to repeat
+            tree = str(args.compare.resolve()) if len(c) == 4 else None
+            res[c].append(one(*c[:3], args, tree))
     print(f"{Path(args.scenario).name}, {args.end_s:g} s simulated per run; {os.cpu_count()} "
           f"cores; {args.repeats} interleaved fresh-process repeats of each batch; "
           f"medians [min-max] over the repeats; {time.perf_counter() - t_all:.0f} s in all")
     med_startup, rps = {}, {}
-    for c in configs:
-        mode, jobs, runs = c
+    for c in configs + before:
+        mode, jobs, runs = c[:3]
         rs = res[c]
         st = [statistics.median(r["startup_s"]) for r in rs]
         rate = [r["runs"] / r["wall_s"] for r in rs]
@@ -139,6 +187,8 @@ def main(argv=None) -> int:
         med_startup[c], rps[c] = statistics.median(st), rate
         srv = [r["server_s"] for r in rs if r["server_s"] is not None]
         what = "fork server" if mode == "fork" else "spawn (a fresh Python per run)"
+        if len(c) == 4:
+            what += f", before ({args.compare})"
         print(f"{runs:4d} runs on {jobs} process(es), {what}:")
         print(f"      start-up per run {statistics.median(st):.3f} s {spread(st)} "
               f"(within a batch: p10-p90 of all runs "
@@ -156,6 +206,19 @@ def main(argv=None) -> int:
     speedup = statistics.median(speedups)
     st_all = [statistics.median(r["startup_s"]) for c in (one_c, two_c) for r in res[c]]
     print(f"speed-up on 2 processes, per repeat: {', '.join(f'{x:.2f}' for x in speedups)}")
+    if before:
+        was = [b / a for a, b in zip(rps[before[0]], rps[before[1]])]
+        print(f"  before: {', '.join(f'{x:.2f}' for x in was)}")
+        for now_c, was_c in zip((one_c, two_c), before):
+            ratio = [a / b for a, b in zip(rps[now_c], rps[was_c])]
+            print(f"  runs/s on {now_c[1]} process(es), now/before paired by repeat: "
+                  f"{statistics.median(ratio):.3f} {spread(ratio)}")
+    cost = json.loads(subprocess.run(
+        [sys.executable, __file__, "--child", "fork-cost"], capture_output=True, text=True,
+        check=True, env={**os.environ, "PYTHONPATH": str(HERE.parent)}).stdout)
+    print(f"a fork of a process holding the fork server's imports ({cost['rss_mb']:.0f} MB "
+          f"resident): {cost['fork_s'] * 1e3:.1f} ms, with the child's exit and its reaping "
+          f"{cost['whole_s'] * 1e3:.1f} ms (medians of 20)")
     met_st = max(st_all) <= STARTUP_TARGET if startup <= STARTUP_TARGET else False
     met_sp = min(speedups) >= SPEEDUP_TARGET if speedup >= SPEEDUP_TARGET else False
     print(f"TARGET startup_per_run: measured {startup:.3f} s, target {STARTUP_TARGET} s, "

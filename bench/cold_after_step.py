@@ -10,9 +10,16 @@ Sixteen numpy calls are timed on fleet-size arrays, then the same calls on other
 second set finds the code warm (the first just ran it) and its data as cold, which splits
 the price into its code and its data parts.
 
+With ``--one-per-step`` each step runs one probe (in turn), so that every probe is the first
+thing after SUMO's step, as a controller's first piece of work is.  The probes then include
+one call of a compiled loop (``step_kernels.moved_on`` on 3 rows), one call of the C++
+loop's extension (``send_speeds`` with no vehicles), one small ``np.array`` and a loop of
+Python over a dict: what each kind of piece costs a step, cold, and again.
+
 Needs the grids that ``controller_overhead.py --state-dir DIR`` saves.
 
 Run: python bench/cold_after_step.py --state-dir /tmp/ctrl_bench_states [--size 1000]
+                                     [--one-per-step]
 """
 
 from __future__ import annotations
@@ -39,11 +46,33 @@ def _sixteen_calls(a, b, idx, table, acc):
             a[y], np.sqrt(b))
 
 
+def _kinds_of_piece(session, n: int) -> dict:
+    """One piece of each kind a controller's step is made of."""
+    import numpy as np
+
+    from sumo_mobility.simulation import step_kernels, sumo_calls
+    step_kernels.warm()
+    rows, route = np.array([3, 50, 400], np.int64), np.zeros(n, np.int64)
+    table = {"a": 1, "b": 2}
+    out = {"a compiled loop's call (moved_on, 3 rows)":
+           lambda: step_kernels.moved_on(rows, rows, route),
+           "np.array of 3 ints": lambda: np.array([3, 50, 400], np.int64),
+           "a Python loop of 3 dict lookups": lambda: [table[k] for k in ("a", "b", "a")]}
+    module, _why = sumo_calls.compiled_module(session.lib)
+    if module is not None:
+        none, empty = np.zeros(0, np.int64), np.zeros(0)
+        out["a call of the C++ loop (send_speeds, no vehicle)"] = \
+            lambda: module.send_speeds([], none, empty, empty)
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--state-dir", type=Path, required=True)
     ap.add_argument("--size", type=int, default=1000, choices=sorted(co.SIZES))
     ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--one-per-step", action="store_true",
+                    help="one probe a step, each in turn the first thing after SUMO's step")
     a = ap.parse_args(argv)
     import numpy as np
 
@@ -66,10 +95,13 @@ def main(argv=None) -> int:
         "Fleet.rows_of of one running vehicle": lambda: fleet.rows_of(fleet.ids[:1]),
         "sum(range(1000)) (pure Python)": lambda: sum(range(1000)),
     }
+    if a.one_per_step:
+        probes.update(_kinds_of_piece(session, n))
     cold = {k: [] for k in probes}
     warm = {k: [] for k in probes}
     pc = time.perf_counter
     real_step = lib.simulationStep
+    step_no = [0]
 
     class ProbedStep:  # session.lib: SUMO's step, then the probes, then the controller's step
         def __getattr__(self, name):
@@ -77,7 +109,12 @@ def main(argv=None) -> int:
 
         def simulationStep(self, *args):
             real_step(*args)
-            for name, probe in probes.items():
+            names = list(probes)
+            if a.one_per_step:  # in turn
+                names = [names[step_no[0] % len(names)]]
+            step_no[0] += 1
+            for name in names:
+                probe = probes[name]
                 t0 = pc()
                 probe()
                 t1 = pc()
@@ -96,7 +133,7 @@ def main(argv=None) -> int:
     for name in probes:
         c = [x * 1e6 for x in cold[name]]
         w = [x * 1e6 for x in warm[name]]
-        print(f"  {name:40s} first {statistics.median(c):7.2f} [{min(c):.2f}–{max(c):.2f}]"
+        print(f"  {name:50s} first {statistics.median(c):7.2f} [{min(c):.2f}–{max(c):.2f}]"
               f"   again {statistics.median(w):6.2f} [{min(w):.2f}–{max(w):.2f}]"
               f"   ratio {statistics.median(c) / statistics.median(w):5.1f}")
     return 0

@@ -446,10 +446,10 @@ def report_size(size: int, runs: dict, targets: list) -> None:
         other = [o["stages_us"]["step"] - sum(o["stages_us"].get(m, 0.0)
                                               for ms in STAGES.values() for m in ms)
                  for o in ours]
-        print(f"      {'rest of Controller.step':50s} {med(other):7.3f} {spread(other)}")
+        print(f"      {'rest of Controller.step':52s} {med(other):7.3f} {spread(other)}")
         sess = [x - o["stages_us"]["step"] for x, o in zip(in_run, ours)]
-        print(f"      {'Session.step around the controller':50s} {med(sess):7.3f} {spread(sess)}")
-        print(f"      {'Controller.step':50s} {med(stage['step']):7.3f} {spread(stage['step'])}")
+        print(f"      {'Session.step around the controller':52s} {med(sess):7.3f} {spread(sess)}")
+        print(f"      {'Controller.step':52s} {med(stage['step']):7.3f} {spread(stage['step'])}")
         if runs.get(f"before_{preset}"):
             report_before(preset, ours, runs[f"before_{preset}"], plain)
         sumo_in = [o["stages_us"]["sumo_step"] for o in ours]
