@@ -5,7 +5,6 @@ that can't start or dies mid-batch leaves the batch to start its runs as process
 import os
 import signal
 import textwrap
-import time
 from pathlib import Path
 
 import pandas as pd
@@ -33,67 +32,6 @@ def test_the_server_imports_libsumo_without_starting_it_and_ends_with_its_batch(
     finally:
         s.close()
     assert s.proc.returncode == 0
-
-
-def _children(pid: int) -> set[int]:
-    """The live (not zombie) children of process ``pid``, from /proc."""
-    out = set()
-    for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except OSError:  # gone while we looked
-            continue
-        if int(fields[1]) == pid and fields[0] != "Z":
-            out.add(int(stat.parent.name))
-    return out
-
-
-def _alive(pid: int) -> bool:
-    """Process ``pid`` exists and is not a zombie."""
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
-    except OSError:
-        return False
-
-
-def _until(condition, within_s: float = 60.0):
-    """Wait for ``condition()`` to be true (its value), for at most ``within_s``."""
-    deadline = time.monotonic() + within_s
-    while not (value := condition()):
-        assert time.monotonic() < deadline, f"not within {within_s:g} s: {condition}"
-        time.sleep(0.01)
-    return value
-
-
-def test_a_run_starts_in_a_child_forked_ahead_and_none_outlives_the_server(tmp_path):
-    """The server keeps a spare child forked ahead: a run is handed to it (the pid answered
-    is the spare's), the next spare is forked, a spare that died is replaced by a fork on
-    request, and closing the server leaves no child behind."""
-    s = forkserver.ForkServer(env=batch._one_thread_env())
-    try:
-        spare = _until(lambda: _children(s.proc.pid))
-        assert len(spare) == 1  # the spare, forked once the server was ready
-
-        def run(name: str):  # a run whose spec is missing: it fails at once, in its process
-            work = tmp_path / name
-            work.mkdir()
-            r = s.start([str(work / "missing.json"), str(work), repr(time.time())])
-            return r, r.wait(timeout=60), work
-
-        first, rc, work = run("a")
-        assert first.pid in spare and rc != 0
-        assert "missing.json" in (work / "stderr.txt").read_text()  # its own stderr
-        nxt = _until(lambda: _children(s.proc.pid))
-        assert len(nxt) == 1 and not nxt & spare  # a new spare
-        os.kill(nxt.pop(), signal.SIGKILL)  # it dies waiting: the next run is forked anew
-        _until(lambda: not _children(s.proc.pid))
-        second, rc, _ = run("b")
-        assert second.pid is not None and rc != 0
-        last = _until(lambda: _children(s.proc.pid))
-    finally:
-        s.close()
-    assert s.proc.returncode == 0
-    _until(lambda: not any(map(_alive, last)))
 
 
 def test_forked_runs_give_the_results_of_fresh_processes(tmp_path):

@@ -10,13 +10,6 @@ there: each child starts its own simulation.  Rerun is not imported in the serve
 runtime starts threads at import, and threads don't survive a fork); a run that records
 imports it itself.
 
-The server keeps one child forked ahead, waiting on a pipe of its own for the run it will
-be: a request is answered at once with that child's pid and handed to it, and the next
-spare is forked while the run goes on.  So a run's start waits on no fork (about 10 ms for
-the server's 300 MB), and on two processes a slot that frees isn't idle while the server
-forks.  A spare that can't be had (a fork that fails, a spare that died) leaves the server
-forking on request, as before.
-
 The child is the run as :mod:`sumo_mobility.studies.worker` runs it: its folder as working
 directory, its stderr into the folder's ``stderr.txt``, the heartbeat, the batch's one-thread
 environment; it dies with the server (``PR_SET_PDEATHSIG``), and the server dies with the
@@ -34,7 +27,6 @@ that ended, ``rc`` as :class:`subprocess.Popen` gives it (``-N``: killed by sign
 from __future__ import annotations
 
 import contextlib
-import functools
 import gc
 import importlib
 import json
@@ -111,8 +103,6 @@ def serve(parent: int) -> int:
     _send({"ready": me, "threads": len(os.listdir("/proc/self/task")),
            "libsumo_loaded": bool(loaded)})
     live: set[int] = set()
-    fds = (wake_r, wake_w, _PROTO)
-    spare = _fork_spare(me, fds)
     buf = b""
     try:
         while True:
@@ -141,88 +131,24 @@ def serve(parent: int) -> int:
                         with contextlib.suppress(ProcessLookupError):
                             os.kill(req["kill"], signal.SIGKILL)
                     continue
-                pid = spare.give(req["argv"]) if spare is not None else None
-                if pid is None:  # no spare: fork now
-                    try:
-                        pid = _fork(functools.partial(_child, req["argv"], me, fds))
-                    except OSError as exc:  # no memory, no pids: this run starts otherwise
-                        _send({"run": req["run"], "pid": None, "error": str(exc)})
-                        continue
+                sys.stdout.flush()
+                sys.stderr.flush()
+                try:
+                    pid = os.fork()
+                except OSError as exc:  # no memory, no pids: this run starts otherwise
+                    _send({"run": req["run"], "pid": None, "error": str(exc)})
+                    continue
+                if pid == 0:
+                    _child(req["argv"], me, (wake_r, wake_w, _PROTO))  # never returns
                 live.add(pid)
                 _send({"run": req["run"], "pid": pid})
-                spare = _fork_spare(me, fds)
     finally:
-        if spare is not None:
-            live.add(spare.pid)
         for pid in live:  # the batch is done or gone: no run goes on without it
             with contextlib.suppress(ProcessLookupError):
                 os.kill(pid, signal.SIGKILL)
         for pid in list(live):
             with contextlib.suppress(ChildProcessError):
                 os.waitpid(pid, 0)
-
-
-def _fork(then) -> int:
-    """Fork; the child calls ``then`` (which never returns).  OSError if the fork fails."""
-    sys.stdout.flush()
-    sys.stderr.flush()
-    pid = os.fork()
-    if pid == 0:
-        then()
-    return pid
-
-
-class _Spare:
-    """A child forked ahead, blocked on its pipe until it is handed a run's argv."""
-
-    def __init__(self, pid: int, pipe_w: int):
-        self.pid, self._w = pid, pipe_w
-
-    def give(self, argv: list[str]) -> int | None:
-        """Hand it ``argv``: its pid, or None where it is gone (the run is forked anew)."""
-        data = json.dumps(argv).encode()
-        try:
-            while data:
-                data = data[os.write(self._w, data):]
-        except OSError:  # it died waiting (the reaper reports it): nobody to hand it to
-            return None
-        finally:
-            os.close(self._w)
-        return self.pid
-
-
-def _fork_spare(server: int, fds: tuple[int, ...]) -> _Spare | None:
-    """A spare child (None where the fork fails: runs are then forked on request)."""
-    r, w = os.pipe()
-    try:
-        pid = _fork(functools.partial(_spare_child, r, w, server, fds))
-    except OSError:
-        os.close(r)
-        os.close(w)
-        return None
-    os.close(r)
-    return _Spare(pid, w)
-
-
-def _spare_child(pipe_r: int, pipe_w: int, server: int, fds: tuple[int, ...]) -> None:
-    """The spare: waits for its run's argv (the end of its pipe: the server is closing, or
-    gone, so it ends), then is that run."""
-    rc = 0
-    try:
-        signal.set_wakeup_fd(-1)  # the server's, not ours, until the run is handed over
-        os.close(pipe_w)
-        chunks = []
-        while True:
-            chunk = os.read(pipe_r, 65536)
-            if not chunk:
-                break
-            chunks.append(chunk)
-        os.close(pipe_r)
-        if chunks:
-            _child(json.loads(b"".join(chunks)), server, fds)  # never returns
-    except BaseException:  # noqa: BLE001 - a spare that fails to start only ends
-        rc = 1
-    os._exit(rc)
 
 
 def _reap(live: set[int]) -> None:
