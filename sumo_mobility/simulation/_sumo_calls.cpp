@@ -5,12 +5,13 @@
 // getSpeed's 0.23 us at 1,000 vehicles, more than the controller's own arithmetic.  Here
 // the loop is C++, and each call goes straight to libsumo's C++ function, with the same
 // arguments as the calls from Python make (so the same results, bit for bit; commands in
-// the same order).  The getters of a step are one pass over the vehicles (sense), which also does the
-// little arithmetic between them that three compiled loops did (step_kernels.odometers,
-// past_edge_end, moved_on; the calls from Python still use those): right after SUMO's step,
-// every distinct piece of work pays again for the caches SUMO emptied, one pass pays once.
-// Its arithmetic is theirs, operation for operation, with no fused multiply-adds
-// (-ffp-contract=off), so the odometers round as numba's do.
+// the same order).  The getters of a step are one pass over the vehicles (sense), which
+// also does the little arithmetic between them that three compiled loops did
+// (step_kernels.odometers, past_edge_end, moved_on; the calls from Python still use
+// those): right after SUMO's step, every distinct piece of work pays again for the caches
+// SUMO emptied, and one pass pays once.  Its arithmetic is theirs, operation for
+// operation, with no fused multiply-adds (-ffp-contract=off), so the odometers round as
+// numba's do.
 //
 // The functions are not linked: sumo_calls.py looks them up in the _libsumo.so Python has
 // loaded (by their C++ names, those of the libsumo version pyproject.toml pins) and hands
@@ -48,7 +49,7 @@ bool check_bound() {
     return bound;
 }
 
-// A buffer argument of the given item format ('d' double, 'q' int64, '?' bool) and size.
+// A buffer argument of the given item format ('d' double, 'q' int64, '?' bool), 1-d.
 class Buffer {
 public:
     Buffer() : ok_(false) {}

@@ -401,14 +401,14 @@ class Controller:
         routes, route_corridors, types, trav = (self.routes, self.route_corridors, self.types,
                                                 self.trav)
         # a step's handful, in row order: Python's lookups, not a compiled loop's call
-        count, info = self.running_by_mode, self.type_info
-        for i in rows.tolist():
+        count, info, listed = self.running_by_mode, self.type_info, rows.tolist()
+        for i in listed:
             vid = f.ids[i]
             count[info[types[vid]][0]] -= 1
             if route_corridors.get(vid):  # only a corridor's vehicle has exits
                 self._exit_on_arrival(i, t0)
         if self.logger is not None:
-            for i in rows.tolist():
+            for i in listed:
                 if f.sampled[i]:
                     self.logger.flush_series(f.ids[i])
         for vid in ids:
