@@ -12,6 +12,7 @@ import threading
 import warnings
 from pathlib import Path
 
+from . import stops
 from .errors import SumoMobilityError
 
 log = logging.getLogger("sumo_mobility")
@@ -434,11 +435,11 @@ class Interrupted(KeyboardInterrupt):
 
 
 def _on_sigterm(signum, frame):
-    raise Terminated()
+    raise stops.note(Terminated())  # noted: a compiled call may lose it (see stops)
 
 
 def _on_sigint(signum, frame):
-    raise Interrupted()
+    raise stops.note(Interrupted())
 
 
 #: Exit codes (the table is in docs/errors.md)
@@ -486,10 +487,12 @@ def _main(args) -> int:
               f"the file exists and that its folder can be written", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
+        stops.clear()
         print(f"sumo-mobility {args.command}: interrupted (Ctrl-C); SUMO stopped, earlier "
               f"results left as they were", file=sys.stderr)
         return EXIT_SIGINT
     except Terminated:
+        stops.clear()
         print(f"sumo-mobility {args.command}: terminated (SIGTERM); SUMO stopped, earlier "
               f"results left as they were", file=sys.stderr)
         return EXIT_SIGTERM

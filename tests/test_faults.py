@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 from conftest import REPO, require_unshare_root, wait_until
 
-from sumo_mobility import cli, simulation
+from sumo_mobility import cli, simulation, stops
 from sumo_mobility.simulation import run_folder
 
 pytestmark = pytest.mark.faults
@@ -338,6 +338,56 @@ def test_ctrl_c_inside_an_extension_module_still_exits_130(tmp_path):
                          capture_output=True, text=True, timeout=120)
     assert run.returncode == 130, run.stderr
     assert "interrupted (Ctrl-C)" in run.stderr and "Traceback" not in run.stderr
+
+
+@pytest.mark.sumo
+def test_a_signal_during_a_compiled_call_stops_the_run_as_anywhere_else(monkeypatch):
+    """A signal that arrives while a numba kernel runs has its handler run as the kernel
+    boxes its results, and numba hands the handler's exception back inside SystemErrors,
+    or loses it.  The step must raise the stop itself (the CLI then exits 130 or 143), not
+    call it SUMO failing, nor go on.  The signal is sent for real, from compiled code, in a
+    real run, and handled by the CLI's own handler."""
+    import ctypes
+
+    import numpy as np
+    from numba import njit
+
+    from sumo_mobility import scenario
+    from sumo_mobility.simulation import step_kernels
+
+    kill = ctypes.CDLL(None).kill
+    kill.argtypes, kill.restype = [ctypes.c_int, ctypes.c_int], ctypes.c_int
+
+    @njit
+    def signal_then_box(pid, sig):  # the signal arrives inside the call; results boxed after
+        kill(pid, sig)
+        return np.zeros(1), np.zeros(1)
+
+    signal_then_box(os.getpid(), 0)  # compiled here (signal 0 sends nothing)
+    calls = []
+    for name in ("paper_stage", "physical_stage"):
+        real = getattr(step_kernels, name)
+
+        def stage(*args, _real=real):
+            if not calls:
+                calls.append(1)
+                signal_then_box(os.getpid(), signal.SIGTERM)
+            return _real(*args)
+        monkeypatch.setattr(step_kernels, name, stage)
+    s = scenario.load(REPO / "scenarios" / "paper_track.toml")
+    session = simulation.Session(s, None)
+    session.start()
+    previous = signal.signal(signal.SIGTERM, cli._on_sigterm)  # the CLI's own handler
+    try:
+        with pytest.raises(cli.Terminated):
+            for _ in range(600):
+                session.step()
+        assert calls  # the stop came from the compiled call
+        assert not stops.PENDING  # raised once, and no more
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        stops.clear()
+        session.close()
 
 
 @pytest.mark.sumo

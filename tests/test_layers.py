@@ -5,7 +5,8 @@
 
 Every import counts, function-level ones included (a deferred import hides a cycle, it
 doesn't remove it).  SUMO's Python modules have one importer each: sumolib the network
-layer, libsumo and traci the simulation layer.  ``errors`` and ``_moved`` sit below all.
+layer, libsumo and traci the simulation layer.  ``errors``, ``_moved`` and ``stops`` sit
+below all.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ MAY_IMPORT = {
     "paper": {"paper", "model"},
     "maintenance": {"maintenance"},
 }
-BASE = {"errors", "_moved"}  # below every layer: may be imported from anywhere
+BASE = {"errors", "_moved", "stops"}  # below every layer: may be imported from anywhere
 #: third-party modules with one owning layer
 OWNERS = {"sumolib": "network", "libsumo": "simulation", "traci": "simulation"}
 #: the package root (``sumo_mobility/__init__.py``) is the public API: it may import any layer

@@ -23,7 +23,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from .. import network
+from .. import network, stops
 from ..scenario import Scenario, provenance
 from . import corridors as corr
 from . import net_arrays, outputs, sumo_command, trips
@@ -279,12 +279,17 @@ class Session:
             st.max_running = max(st.max_running, n)
             if self.logger is not None and n:
                 self._log(t_state)
-            return t_state
         except SimulationError:
             raise
         except Exception as exc:
+            stop = stops.take()
+            if stop is not None:  # a stop's exception wrapped by a compiled call: the stop
+                raise stop from None
             raise SimulationError(f"SUMO failed in {s.name!r} at t={get_time():g} s: "
                                   f"{exc}") from exc
+        if stops.PENDING:  # a stop's exception lost inside a compiled call: raised here
+            raise stops.take()
+        return t_state
 
     def _log(self, t_state: float) -> None:
         """Vehicles (every N steps) and the sampled vehicles' series (every step)."""
