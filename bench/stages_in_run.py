@@ -1,4 +1,4 @@
-"""Stages 1 and 2 inside one run: the numpy way they were against the compiled way now.
+"""Stages 1 and 2 inside one run: the way they were done against the way they are now.
 
 A diagnostic for issue 15, with no target.  Between fresh processes this machine's speed
 swings by a fifth, more than one stage's change.  This script compares inside one
@@ -6,12 +6,13 @@ simulation instead: it steps a saved bench grid with the controller and, step by
 alternates two ways of doing the same work, which leave the fleet in the same state either
 way (every other step does both, untimed, and checks that):
 
-    rows       the arrivals' rows: ``searchsorted`` of their departure serials in the
-               fleet's serial column and a sort (before), against bisection of a Python
-               list of the serials (``Fleet.rows_of`` now)
-    compaction the fleet's blocks lose the arrivals' rows: a numpy slice assignment per run
-               of rows and block (before), against one compiled loop
-               (``step_kernels.compact_rows``, ``Fleet.drop`` now)
+    rows       the arrivals' rows: bisection of a Python list of the fleet's departure
+               serials, and a sort (before: ``Fleet.rows_of`` without the extension),
+               against one call of the extension ``_fleet_rows`` (now)
+    drop       the arrivals' rows leave the fleet: the lists' deletions and one compiled loop
+               for the blocks (``step_kernels.compact_rows``; before: ``Fleet.drop``
+               without the extension), against one call of the extension (now), the
+               column views rebuilt either way
     first look stage 2 and stage 3's first look (each vehicle's speed and odometer, and the
                next edge of those past their edge's end): getSpeed from the C++ loop, then
                three compiled loops (``step_kernels.odometers``, ``past_edge_end``,
@@ -42,27 +43,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import controller_overhead as co  # noqa: E402  (the grids, sizes and scenario of that bench)
 
 
-def rows_before(serial_of: dict, serial_column: np.ndarray, ids) -> np.ndarray:
-    """The rows of ``ids`` as found before: searchsorted of their serials in the fleet's
-    serial column (then an int64 column of its blocks), then sorted."""
-    wanted = np.array([serial_of[v] for v in ids if v in serial_of], np.int64)
-    return np.sort(np.searchsorted(serial_column, wanted))
-
-
-def slide_before(blocks: dict, gone: np.ndarray, n: int) -> None:
-    """The fleet's blocks lose rows ``gone`` as before: a slice assignment per run and block."""
-    starts = (gone + 1).tolist()
-    at = starts[0] - 1
-    for a, b in zip(starts, gone[1:].tolist() + [n]):
-        if b > a:
-            for key, blk in blocks.items():
-                if key == "z":
-                    blk[at:at + b - a] = blk[a:b]
-                else:
-                    blk[:, at:at + b - a] = blk[:, a:b]
-            at += b - a
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--state-dir", type=Path, required=True)
@@ -79,7 +59,7 @@ def main(argv=None) -> int:
     session = simulation.Session(co._scenario(cfg, a.preset, cfg / "state.xml.gz", 3000), None,
                                  write=False)
     pc = time.perf_counter
-    times: dict = {f"{what} {way}": [] for what in ("rows", "compaction", "first look")
+    times: dict = {f"{what} {way}": [] for what in ("rows", "drop", "first look")
                    for way in ("before", "now")}
     way = ["now"]
     real_rows_of, real_drop = fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop
@@ -114,54 +94,56 @@ def main(argv=None) -> int:
         times[f"first look {way[0]}"].append(pc() - t0)
         return seen
 
+    def python_way(fleet, on: bool) -> None:  # the fleet without the extension, or back
+        fleet.__dict__["_native"] = None if on else fleet_mod._fleet_rows
+
     def rows_of(self, ids):
         if way[0] == "check":
             rows = real_rows_of(self, ids)
-            if not np.array_equal(rows, rows_before(self._serial_of,
-                                                    np.array(self._serials), ids)):
+            python_way(self, True)
+            want = real_rows_of(self, ids)
+            python_way(self, False)
+            if rows != want:
                 raise SystemExit(f"the two ways find different rows for {list(ids)}")
             return rows
-        column = np.array(self._serials, np.int64)  # untimed: before, the fleet held it
+        python_way(self, way[0] == "before")
         t0 = pc()
-        rows = rows_before(self._serial_of, column, ids) if way[0] == "before" else \
-            real_rows_of(self, ids)
+        rows = real_rows_of(self, ids)
         times[f"rows {way[0]}"].append(pc() - t0)
+        python_way(self, False)
         return rows
 
     def drop(self, gone):
-        gone = np.asarray(gone, np.int64)
-        if not gone.size:
+        if not len(gone):
             return
-        n = self._n
-        if way[0] == "check":  # both ways on copies of the blocks: the same rows left
-            ours = {k: b.copy() for k, b in self._blocks.items()}
-            slide_before(ours, gone, n)
+        if way[0] == "check":  # both ways, the Python one on copies: the same fleet left
+            twin = SimpleNamespace(ids=list(self.ids), _serials=list(self._serials),
+                                   _serial_of=dict(self._serial_of), _kernels=self._kernels,
+                                   _blocks={k: b.copy() for k, b in self._blocks.items()})
+            n = len(self)
+            fleet_mod.Fleet._drop_in_python(twin, np.asarray(gone, np.int64), n)
             real_drop(self, gone)
             m = len(self)
+            if (twin.ids, twin._serials, twin._serial_of) != (self.ids, self._serials,
+                                                               self._serial_of):
+                raise SystemExit("the two drops leave different lists")
             for k, b in self._blocks.items():
                 if not np.array_equal(b[:m] if k == "z" else b[:, :m],
-                                      ours[k][:m] if k == "z" else ours[k][:, :m],
+                                      twin._blocks[k][:m] if k == "z" else
+                                      twin._blocks[k][:, :m],
                                       equal_nan=b.dtype.kind == "f"):  # NaN: none sent yet
-                    raise SystemExit(f"the two compactions differ in block {k}")
+                    raise SystemExit(f"the two drops differ in block {k}")
             return
+        python_way(self, way[0] == "before")
         t0 = pc()
-        if way[0] == "before":
-            slide_before(self._blocks, gone, n)
-        else:
-            blocks = self._blocks
-            self._kernels.compact_rows(blocks["z"], blocks[np.float64], blocks[np.int64],
-                                       blocks[np.bool_], gone, n)
-        times[f"compaction {way[0]}"].append(pc() - t0)
-        ids, serial_of, serials = self.ids, self._serial_of, self._serials
-        for i in reversed(gone.tolist()):  # the lists and views, as Fleet.drop keeps them
-            del serial_of[ids[i]]
-            del ids[i]
-            del serials[i]
-        self.__dict__["_n"] = n - gone.size
-        self._views()
+        real_drop(self, gone)
+        times[f"drop {way[0]}"].append(pc() - t0)
+        python_way(self, False)
 
     session.start()
     session.adopt_running()
+    if session.ctl.fleet.kind != "compiled":
+        raise SystemExit("rows and drop need the extension _fleet_rows: build it")
     for _ in range(4):  # settle (and load the compiled loops)
         session.step()
     fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop = rows_of, drop
@@ -177,7 +159,7 @@ def main(argv=None) -> int:
     print(f"{a.size} vehicles, {a.preset}, {a.steps} steps (a quarter each way, timed; half "
           f"checked); just after SUMO's step, "
           f"median µs per step [min–max]:")
-    for what in ("rows", "compaction", "first look"):
+    for what in ("rows", "drop", "first look"):
         b, n = times[f"{what} before"], times[f"{what} now"]
         print(f"  {what:10s} before {statistics.median(b) * 1e6:7.1f} [{min(b) * 1e6:.1f}–"
               f"{max(b) * 1e6:.1f}] ({len(b)} steps), now {statistics.median(n) * 1e6:7.1f} "

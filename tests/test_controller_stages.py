@@ -9,6 +9,8 @@ against the model layer's own functions.
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 from conftest import REPO
@@ -154,13 +156,26 @@ def test_only_changed_commands_are_sent(observed):
     assert sent > 100
 
 
-def test_the_fleet_blocks_behave_as_plain_arrays():
+def _fleet_or_skip(native: bool):
+    from sumo_mobility.simulation import fleet
+    if native and fleet._fleet_rows is None:
+        # CI installs a compiler with the project: there the extension must be built
+        assert os.environ.get("CI") != "true", "under CI=true _fleet_rows must be built"
+        pytest.skip("the extension _fleet_rows is not built here; with a C++ compiler, "
+                    "reinstall the package (python -m pip install -e .)")
+    return fleet.Fleet(native=native)
+
+
+@pytest.mark.parametrize("native", [True, False], ids=["compiled", "python"])
+def test_the_fleet_blocks_behave_as_plain_arrays(native):
     """The fleet's preallocated blocks hold what per-column arrays would, through random
-    departures and arrivals (few and many at once), in the same row order."""
-    from sumo_mobility.simulation.fleet import COLUMNS, Fleet
+    departures and arrivals (few and many at once), in the same row order, with its rows
+    found and dropped by the extension or in Python."""
+    from sumo_mobility.simulation.fleet import COLUMNS
     rng = np.random.default_rng(5)
-    f, ref, ids_ref, count = Fleet(), {k: np.zeros((0,) + s, d)
-                                       for k, (d, s) in COLUMNS.items()}, [], 0
+    f, ref, ids_ref, count = _fleet_or_skip(native), {k: np.zeros((0,) + s, d)
+                                                      for k, (d, s) in COLUMNS.items()}, [], 0
+    assert f.kind == ("compiled" if native else "python")
     for _ in range(120):
         k = int(rng.integers(0, 40))
         ids = [f"v{count + i}" for i in range(k)]
@@ -173,7 +188,10 @@ def test_the_fleet_blocks_behave_as_plain_arrays():
             mask = np.ones(len(f), bool)
             mask[rng.choice(len(f), min(int(rng.choice([0, 1, 3, 20, 70])), len(f)),
                             replace=False)] = False
-            f.keep(mask)
+            if rng.random() < 0.5:
+                f.keep(mask)
+            else:  # as the arrivals do: the rows of their ids, a list
+                f.drop(f.rows_of(tuple(v for v, m in zip(f.ids, mask) if not m)))
             ids_ref = [v for v, m in zip(ids_ref, mask) if m]
             ref = {c: a[mask] for c, a in ref.items()}
         assert f.ids == ids_ref
@@ -181,12 +199,37 @@ def test_the_fleet_blocks_behave_as_plain_arrays():
             np.testing.assert_array_equal(getattr(f, c), ref[c])
         some = [ids_ref[i] for i in rng.choice(len(ids_ref), min(5, len(ids_ref)),
                                                replace=False)]
-        assert f.rows_of(some + ["not running"]).tolist() == sorted(ids_ref.index(v)
-                                                                   for v in some)
+        assert f.rows_of(some + ["not running"]) == sorted(ids_ref.index(v) for v in some)
+        assert sorted(f._serial_of) == sorted(ids_ref)
     f.odo += 1.0
     np.testing.assert_array_equal(f.odo, ref["odo"] + 1.0)
     f.odo = ref["odo"] * 2
     np.testing.assert_array_equal(f.odo, ref["odo"] * 2)
+
+
+@pytest.mark.parametrize("gone, match", [([3, 1], "sorted"), ([1, 1], "distinct"),
+                                         ([0, 9], "below 6"), ([-1], "below 6")])
+def test_the_extension_refuses_rows_out_of_order_and_drops_nothing(gone, match):
+    """Rows to drop that aren't sorted, distinct rows of the fleet are refused before
+    anything changes: the lists, the dict and the blocks stay whole."""
+    from sumo_mobility.simulation.fleet import COLUMNS
+    f = _fleet_or_skip(True)
+    ids = [f"v{i}" for i in range(6)]
+    f.append(ids, **{c: np.arange(6 * int(np.prod(s, dtype=int))).reshape((6,) + s).astype(d)
+                     for c, (d, s) in COLUMNS.items()})
+    before = {c: getattr(f, c).copy() for c in COLUMNS}
+    with pytest.raises(ValueError, match=match):
+        f.drop(gone)
+    assert f.ids == ids and len(f) == 6 and f.rows_of(ids) == list(range(6))
+    for c in COLUMNS:
+        np.testing.assert_array_equal(getattr(f, c), before[c])
+
+
+def test_the_extension_refuses_a_block_too_small():
+    f = _fleet_or_skip(True)
+    with pytest.raises(ValueError, match="room for 3 vehicles"):
+        f._native.drop(["a", "b", "c"], [0, 1, 2], {"a": 0, "b": 1, "c": 2}, [1], 3,
+                       np.zeros((2, 4)), [])
 
 
 def test_one_physical_model_as_scalars_is_the_gather_bit_for_bit():

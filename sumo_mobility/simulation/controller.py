@@ -98,7 +98,6 @@ class Controller:
     def __init__(self, s: Scenario, lib, net: NetArrays, comp: list, log_: corr.TraversalLog):
         self.s, self.lib, self.net, self.corridors, self.trav = s, lib, net, comp, log_
         self.dt = s.step_length_s
-        self.fleet = Fleet()
         #: each vehicle's route as edge indices (Python ints: a step looks up a few, and
         #: a tuple's lookup costs less than numpy's; shared by a route's vehicles)
         self.routes: dict[str, tuple] = {}
@@ -138,6 +137,9 @@ class Controller:
         # those past their edge's end, getLaneID and getLanePosition of those that moved
         # on, the commands (one C++ loop each where it can be had)
         self.calls = vehicle_calls(lib)
+        # the fleet finds and drops its arrivals' rows in C++ where the calls are made
+        # from there (one choice, ENV_VAR, for all of the step's compiled parts but numba's)
+        self.fleet = Fleet(native=None if self.calls.kind == "compiled" else False)
         # those of each departure, bound once
         self._departing = tuple(sumo_call(lib, "vehicle", name) for name in (
             "getTypeID", "getRoute", "getRouteIndex", "getLanePosition", "getSpeed",
@@ -397,18 +399,18 @@ class Controller:
     def arrivals(self, ids, t0: float) -> None:
         """Arrived vehicles leave the fleet; a corridor they left the network on is exited."""
         f = self.fleet
-        rows = f.rows_of(ids)
+        rows = f.rows_of(ids)  # a list, sorted
         routes, route_corridors, types, trav = (self.routes, self.route_corridors, self.types,
                                                 self.trav)
         # a step's handful, in row order: Python's lookups, not a compiled loop's call
-        count, info, listed = self.running_by_mode, self.type_info, rows.tolist()
-        for i in listed:
+        count, info = self.running_by_mode, self.type_info
+        for i in rows:
             vid = f.ids[i]
             count[info[types[vid]][0]] -= 1
             if route_corridors.get(vid):  # only a corridor's vehicle has exits
                 self._exit_on_arrival(i, t0)
         if self.logger is not None:
-            for i in listed:
+            for i in rows:
                 if f.sampled[i]:
                     self.logger.flush_series(f.ids[i])
         for vid in ids:

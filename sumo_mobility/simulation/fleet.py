@@ -6,10 +6,15 @@ arrays hold exactly the running vehicles and never grow over a long run.
 The columns live in a few preallocated blocks, one per dtype (the model states ``z`` in
 one of their own), that grow by doubling: a departure writes into the spare rows, an
 arrival compacts the blocks in place (one compiled loop, ``step_kernels.compact_rows``; the
-order of the rows is kept).  Each column, read as ``fleet.odo``, is a contiguous view of
-its block's first ``len(fleet)`` entries; assigning to it (``fleet.odo = x``,
-``fleet.odo += x``) writes into the block.  A view read before an ``append`` or ``keep`` is
-stale after it (take a ``.copy()`` to keep a snapshot).
+order of the rows is kept).  Where the extension ``_fleet_rows`` is built (``_fleet_rows.cpp``),
+an arrival's rows and their dropping are one call of it each, with the same results: a step
+has few arrivals, and right after SUMO's step each distinct piece of work pays for cold
+caches, so fewer pieces cost less than faster ones.
+
+Each column, read as ``fleet.odo``, is a contiguous view of its block's first
+``len(fleet)`` entries; assigning to it (``fleet.odo = x``, ``fleet.odo += x``) writes into
+the block.  A view read before an ``append`` or ``keep`` is stale after it (take a
+``.copy()`` to keep a snapshot).
 """
 
 from __future__ import annotations
@@ -20,6 +25,11 @@ from itertools import compress
 import numpy as np
 
 from ..model.mobility import N_STATES
+
+try:  # optional, as the controller's C++ loop is (setup.py)
+    from . import _fleet_rows
+except ImportError:
+    _fleet_rows = None
 
 #: Who drives a vehicle: SUMO alone, the paper's readings (setSpeed), the physical mode.
 SUMO, PAPER, PHYSICAL = 0, 1, 2
@@ -53,8 +63,15 @@ _INITIAL_CAPACITY = 64
 
 
 class Fleet:
-    def __init__(self):
+    def __init__(self, native: bool | None = None):
+        """native: rows found and dropped by the ``_fleet_rows`` extension (True: it must be
+        built), or in Python and a compiled loop (False); None: the extension where built."""
+        if native and _fleet_rows is None:
+            raise ValueError("Fleet(native=True): the extension sumo_mobility.simulation."
+                             "_fleet_rows is not built (reinstall the package with a C++ "
+                             "compiler)")
         d = self.__dict__
+        d["_native"] = None if native is False else _fleet_rows
         d["ids"] = []
         d["_n"] = 0
         d["_cap"] = 0
@@ -82,6 +99,7 @@ class Fleet:
             else:
                 new[key][:, :n] = blk[:, :n]
         self.__dict__["_blocks"] = new
+        self.__dict__["_column_blocks"] = [new[dt] for dt in _BLOCKS]
         self.__dict__["_cap"] = cap
         self._views()
 
@@ -93,6 +111,11 @@ class Fleet:
         d["z"] = blocks["z"][:n]
         for dt, names in _BLOCKS.items():
             d.update(zip(names, blocks[dt][:, :n]))
+
+    @property
+    def kind(self) -> str:
+        """Where the rows are found and dropped: "compiled" (the extension) or "python"."""
+        return "python" if self._native is None else "compiled"
 
     def nbytes(self) -> int:
         """Bytes the fleet's arrays hold (capacity included)."""
@@ -139,23 +162,34 @@ class Fleet:
         self.__dict__["_n"] = n1
         self._views()
 
-    def rows_of(self, ids) -> np.ndarray:
+    def rows_of(self, ids) -> list[int]:
         """Rows of the ids, sorted (ids not in the fleet are skipped)."""
         serial_of, serials = self._serial_of, self._serials
-        return np.array(sorted(bisect_left(serials, serial_of[v]) for v in ids
-                               if v in serial_of), np.int64)
+        if self._native is not None:
+            return self._native.rows_of(serial_of, serials, ids)
+        return sorted(bisect_left(serials, serial_of[v]) for v in ids if v in serial_of)
 
     def keep(self, mask: np.ndarray) -> None:
         """Keep the rows where ``mask`` is true (in their order)."""
         self.drop(np.flatnonzero(~np.asarray(mask, bool)))
 
-    def drop(self, gone: np.ndarray) -> None:
-        """Drop rows ``gone`` (sorted, distinct); the others keep their order."""
-        gone = np.asarray(gone, np.int64)
-        if not gone.size:
+    def drop(self, gone) -> None:
+        """Drop rows ``gone`` (sorted, distinct; a list or an array); the others keep their
+        order."""
+        if not len(gone):
             return
-        n = self._n
-        m = n - gone.size
+        n, blocks = self._n, self._blocks
+        if self._native is not None:
+            self._native.drop(self.ids, self._serials, self._serial_of,
+                              gone.tolist() if isinstance(gone, np.ndarray) else list(gone), n,
+                              blocks["z"], self._column_blocks)
+        else:
+            self._drop_in_python(np.asarray(gone, np.int64), n)
+        self.__dict__["_n"] = n - len(gone)
+        self._views()
+
+    def _drop_in_python(self, gone: np.ndarray, n: int) -> None:
+        """The lists' items and the blocks' rows of ``gone`` dropped, without the extension."""
         ids, serial_of, serials = self.ids, self._serial_of, self._serials
         if gone.size < 64:  # a step's arrivals: delete them from the lists, last first
             for i in reversed(gone.tolist()):
@@ -172,5 +206,3 @@ class Fleet:
         blocks = self._blocks
         self._kernels.compact_rows(blocks["z"], blocks[np.float64], blocks[np.int64],
                                    blocks[np.bool_], gone, n)
-        self.__dict__["_n"] = m
-        self._views()

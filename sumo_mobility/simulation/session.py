@@ -206,7 +206,9 @@ class Session:
         st.seed = int(effective["seed"]) if "seed" in effective else self.s.seed
         st.versions = {**provenance.versions(), "sumo_reported": self.lib.getVersion()[1],
                        # where the per-vehicle calls were made from (the same results)
-                       "controller_calls": self.ctl.calls.kind}
+                       "controller_calls": self.ctl.calls.kind,
+                       # where the fleet's arrivals were found and dropped (the same too)
+                       "fleet_rows": self.ctl.fleet.kind}
         end = float(effective.get("end", -1))
         self._end_s = end if end >= 0 else None
 
