@@ -13,12 +13,14 @@ way (every other step does both, untimed, and checks that):
                for the blocks (``step_kernels.compact_rows``; before: ``Fleet.drop``
                without the extension), against one call of the extension (now), the
                column views rebuilt either way
-    first look stage 2 and stage 3's first look (each vehicle's speed and odometer, and the
-               next edge of those past their edge's end): getSpeed from the C++ loop, then
-               three compiled loops (``step_kernels.odometers``, ``past_edge_end``,
-               ``moved_on``) and the few route-index and lane getters (before, the calls
-               of ``PythonCalls.sense`` with the loop's getSpeed), against one call of the
-               C++ loop (``CompiledCalls.sense``, ``Controller.sumo_speeds`` now)
+    first look stage 2 and stage 3 up to the corridors' events (each vehicle's speed and
+               odometer, the next edge of those past their edge's end, and those that
+               moved on entered onto it): getSpeed from the C++ loop, then three compiled
+               loops (``step_kernels.odometers``, ``past_edge_end``, ``moved_on``), the
+               few route-index and lane getters, Python's lookups of the movers' edges
+               and lanes and a fourth compiled loop (``enter_edges``) (before: the calls
+               of ``PythonCalls.sense`` with the loop's getSpeed), against one call of
+               the C++ loop (``CompiledCalls.sense``, ``Controller.sumo_speeds`` now)
 
 Each is timed just after SUMO's step, where the controller meets it.  Prints the median
 over the steps of each way [µs per step] and their ratio.
@@ -77,20 +79,20 @@ def main(argv=None) -> int:
             if self.calls.kind != "compiled":
                 raise SystemExit("the first look needs the C++ loop: build the extension")
             before["calls"] = Before(self.lib, self.calls)
+        written = ("odo", "end_odo", "polling", "route_index", "edge", "entry_odo")
         if way[0] == "check":  # both ways, the one before on copies of the columns it writes
-            twin = SimpleNamespace(ids=f.ids, v_prev=f.v_prev, odo=f.odo.copy(),
-                                   end_odo=f.end_odo, polling=f.polling.copy(),
-                                   corridors=f.corridors, route_index=f.route_index)
-            want = before["calls"].sense(twin, dt, ballistic)
-            seen = self.calls.sense(f, dt, ballistic)
-            if not (all(np.array_equal(a, b) for a, b in zip(seen, want))
-                    and np.array_equal(f.odo, twin.odo)
-                    and np.array_equal(f.polling, twin.polling)):
+            twin = SimpleNamespace(ids=f.ids, v_prev=f.v_prev, corridors=f.corridors,
+                                   **{c: getattr(f, c).copy() for c in written})
+            want = before["calls"].sense(twin, dt, ballistic, self.tracks)
+            seen = self.calls.sense(f, dt, ballistic, self.tracks)
+            if not (all(np.array_equal(a, b) for a, b in zip(seen[:3], want[:3]))
+                    and seen[3:] == want[3:]
+                    and all(np.array_equal(getattr(f, c), getattr(twin, c)) for c in written)):
                 raise SystemExit("the two ways give different first looks")
             return seen
         calls = before["calls"] if way[0] == "before" else self.calls
         t0 = pc()
-        seen = calls.sense(f, dt, ballistic)
+        seen = calls.sense(f, dt, ballistic, self.tracks)
         times[f"first look {way[0]}"].append(pc() - t0)
         return seen
 

@@ -8,6 +8,8 @@ is one simulation per process, so these don't share the stage tests' observed ru
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 from conftest import REPO
@@ -139,17 +141,32 @@ def _run_checking_edges(s, act=None) -> dict:
     return seen
 
 
-def test_vehicles_sumos_rerouting_device_reroutes_are_tracked_on_their_new_routes():
+@pytest.fixture(params=["compiled", "python"])
+def calls(request, monkeypatch):
+    """Where the step's calls and lookups are made from: the C++ loop, or Python."""
+    from sumo_mobility.simulation import sumo_calls as sc
+    if request.param == "compiled":
+        module, why = sc.compiled_module(pytest.importorskip("libsumo"))
+        if module is None:
+            assert os.environ.get("CI") != "true", f"under CI=true the loop must be built: {why}"
+            pytest.skip(f"the compiled calls are not built here ({why})")
+    monkeypatch.setenv(sc.ENV_VAR, request.param)
+    return request.param
+
+
+def test_vehicles_sumos_rerouting_device_reroutes_are_tracked_on_their_new_routes(calls):
     """SUMO's rerouting device replaces routes mid-run (and reuses their ids): each vehicle
-    is still tracked on the edge SUMO has it on, and the run doesn't fail."""
+    is still tracked on the edge SUMO has it on, and the run doesn't fail, whether the
+    step's lookups are made in the C++ loop or in Python."""
     seen = _run_checking_edges(_grid(400.0, "--device.rerouting.probability", "1",
                                      "--device.rerouting.period", "20",
                                      "--device.rerouting.adaptation-steps", "10"))
     assert seen["routes_changed"] >= 20, seen
     assert seen["checked"] > 10_000
+    assert seen["session"].stats.versions["controller_calls"] == calls
 
 
-def test_routes_a_user_replaces_over_traci_are_followed():
+def test_routes_a_user_replaces_over_traci_are_followed(calls):
     """``changeTarget`` (the route keeps the edges driven) and ``setRoute`` (the route starts
     again at the current edge, its index back to 0), between steps, mid-edge."""
     done = {"target": 0, "route": 0}

@@ -60,24 +60,42 @@ def _table(ids: list, seed: int) -> SimpleNamespace:
         ids=ids, v_prev=rng.uniform(0, 15, n), odo=rng.uniform(0, 500, n),
         end_odo=np.where(rng.random(n) < 0.6, 0.0, 1e9), polling=rng.random(n) < 0.3,
         corridors=rng.random(n) < 0.5,
-        route_index=np.where(rng.random(n) < 0.5, true_route, true_route - 1))
+        route_index=np.where(rng.random(n) < 0.5, true_route, true_route - 1),
+        edge=rng.integers(0, 50, n), entry_odo=rng.uniform(-100, 0, n))
+
+
+def _tracks(session, ids: list, seed: int) -> sc.Tracks:
+    """The run's own lookups, with some routes replaced by ones whose edges SUMO doesn't
+    drive (a route SUMO replaced looks so to the controller)."""
+    rng = np.random.default_rng(seed)
+    routes = dict(session.ctl.routes)
+    for v in ids:
+        if rng.random() < 0.3:
+            routes[v] = routes[v][1:] + routes[v][:1]
+    net = session.net
+    return sc.Tracks(routes, net.lane_edge, net.lane_length, net.length.tolist())
+
+
+WRITTEN = ("odo", "polling", "route_index", "edge", "entry_odo", "end_odo")
 
 
 @pytest.mark.parametrize("ballistic", [False, True])
 def test_both_ways_sense_the_same_as_libsumos_getters(running, ballistic):
     compiled, python = _compiled_or_skip(), sc.PythonCalls(libsumo)
     ids = list(libsumo.vehicle.getIDList())
-    table = _table(ids, 7)
+    table, tracks = _table(ids, 7), _tracks(running, ids, 3)
     before = SimpleNamespace(**{k: np.copy(v) if k != "ids" else v
                                 for k, v in vars(table).items()})
     twin = SimpleNamespace(**{k: np.copy(v) if k != "ids" else v
                               for k, v in vars(table).items()})
     dt = 0.5
-    seen = compiled.sense(table, dt, ballistic)
-    by_python = python.sense(twin, dt, ballistic)
-    for field in sc.Sensed._fields:  # both ways, the same values and the same writes
+    seen = compiled.sense(table, dt, ballistic, tracks)
+    by_python = python.sense(twin, dt, ballistic, tracks)
+    for field in ("speeds", "moved", "odo0"):  # both ways, the same values and writes
         np.testing.assert_array_equal(getattr(seen, field), getattr(by_python, field))
-    for column in ("odo", "polling"):
+    assert (seen.crossed, seen.entered, seen.stale) == (by_python.crossed, by_python.entered,
+                                                        by_python.stale)
+    for column in WRITTEN:
         np.testing.assert_array_equal(getattr(table, column), getattr(twin, column))
     # and the values libsumo's getters and the odometer's rule give
     speeds = np.array([libsumo.vehicle.getSpeed(v) for v in ids])
@@ -88,18 +106,36 @@ def test_both_ways_sense_the_same_as_libsumos_getters(running, ballistic):
     np.testing.assert_array_equal(seen.odo0, before.odo)
     np.testing.assert_array_equal(table.odo, before.odo + moved)
     past = table.odo >= before.end_odo
-    np.testing.assert_array_equal(table.polling, before.polling | past)
-    np.testing.assert_array_equal(seen.crossed,
-                                  np.flatnonzero(past & ~before.polling & before.corridors))
+    assert seen.crossed == [(i, before.route_index[i], before.end_odo[i])
+                            for i in np.flatnonzero(past & ~before.polling & before.corridors)]
+    _check_movers(seen, table, before, tracks, past, ids)
+
+
+def _check_movers(seen, table, before, tracks, past, ids):
+    """Who moved on to a next route index (by libsumo's getters) entered its edge, where its
+    lane is on it (the fleet's columns the new edge's), or is listed stale (left alone)."""
     route = np.array([libsumo.vehicle.getRouteIndex(v) for v in ids], np.int64)
     movers = np.flatnonzero(past & (route != before.route_index) & (route >= 0))
     assert 0 < movers.size < len(ids)  # the case is neither empty nor everyone
-    np.testing.assert_array_equal(seen.movers, movers)
-    np.testing.assert_array_equal(seen.r1, route[movers])
-    assert seen.lanes == [libsumo.vehicle.getLaneID(ids[i]) for i in movers]
-    np.testing.assert_array_equal(seen.pos, [libsumo.vehicle.getLanePosition(ids[i])
-                                             for i in movers])
-    assert seen.crossed.dtype == seen.movers.dtype == seen.r1.dtype == np.int64
+    entered, stale = [], []
+    expect = SimpleNamespace(**{c: getattr(before, c).copy() for c in WRITTEN})
+    expect.odo, expect.polling = table.odo, before.polling | past
+    for i in movers.tolist():
+        vid, r = ids[i], int(route[i])
+        lane, pos = libsumo.vehicle.getLaneID(vid), libsumo.vehicle.getLanePosition(vid)
+        edge = tracks.routes[vid][r] if r < len(tracks.routes[vid]) else -1
+        if tracks.lane_edge.get(lane, -2) != edge:
+            stale.append((i, r, lane, pos))
+            continue
+        entry = table.odo[i] - pos
+        expect.route_index[i], expect.edge[i], expect.entry_odo[i] = r, edge, entry
+        expect.end_odo[i], expect.polling[i] = entry + tracks.lane_length[lane], False
+        if before.corridors[i]:
+            entered.append((i, int(before.route_index[i]), r, entry))
+    assert seen.entered == entered and seen.stale == stale
+    assert entered and stale and len(entered) + len(stale) < movers.size  # every kind seen
+    for column in WRITTEN:
+        np.testing.assert_array_equal(getattr(table, column), getattr(expect, column))
 
 
 def test_a_command_reaches_the_vehicles_its_rows_name(running):
@@ -131,7 +167,8 @@ def test_an_unknown_vehicle_is_sumos_error_not_a_crash(running, call):
             compiled.sense(SimpleNamespace(
                 ids=ids, v_prev=one, odo=one.copy(), end_odo=one.copy(),
                 polling=np.zeros(1, bool), corridors=np.zeros(1, bool),
-                route_index=np.zeros(1, np.int64)), 1.0, False)
+                route_index=np.zeros(1, np.int64), edge=np.zeros(1, np.int64),
+                entry_odo=one.copy()), 1.0, False, sc.Tracks({}, {}, {}, []))
         else:
             compiled.send("speed", ids, np.zeros(1, np.int64), np.ones(1), np.zeros(1))
 
@@ -157,6 +194,8 @@ def test_bad_arguments_are_refused_before_any_call(running, rows, values, error)
     ("polling", np.zeros(1, np.int64), TypeError),  # bool
     ("route_index", np.zeros(1), TypeError),  # int64
     ("v_prev", np.zeros((1, 1)), TypeError),  # 1-d
+    ("edge", np.zeros(1, np.int32), TypeError),  # int64
+    ("entry_odo", np.zeros(3), ValueError),
 ])
 def test_sense_refuses_a_column_of_the_wrong_shape_or_type(running, column, value, error):
     compiled = _compiled_or_skip()
@@ -164,7 +203,24 @@ def test_sense_refuses_a_column_of_the_wrong_shape_or_type(running, column, valu
     table = _table(ids, 1)
     setattr(table, column, value)
     with pytest.raises(error, match=column):
-        compiled.sense(table, 1.0, False)
+        compiled.sense(table, 1.0, False, _tracks(running, ids, 1))
+
+
+@pytest.mark.parametrize("tracks, error, match", [
+    (("routes", {}, {}, []), TypeError, "three dicts and a list"),
+    (({}, {}, {}), TypeError, r"\(routes, lane_edge"),
+    (({}, {}, {}, []), KeyError, "no route for"),  # a mover whose route isn't known
+])
+def test_sense_refuses_lookups_of_the_wrong_kind(running, tracks, error, match):
+    compiled = _compiled_or_skip()
+    ids = list(libsumo.vehicle.getIDList())
+    table = _table(ids, 7)
+    table.end_odo[:], table.polling[:] = 0.0, False  # everyone past the end: movers too
+    table.route_index[:] -= 1
+    with pytest.raises(error, match=match):
+        compiled._m.sense(ids, tuple(getattr(table, c) for c in (
+            "v_prev", "odo", "end_odo", "polling", "corridors", "route_index", "edge",
+            "entry_odo")), 1.0, False, tracks, *np.empty((3, len(ids))))
 
 
 def test_the_environment_variable_chooses_and_a_bad_value_says_so(monkeypatch):

@@ -6,10 +6,10 @@
 // the loop is C++, and each call goes straight to libsumo's C++ function, with the same
 // arguments as the calls from Python make (so the same results, bit for bit; commands in
 // the same order).  The getters of a step are one pass over the vehicles (sense), which
-// also does the little arithmetic between them that three compiled loops did
-// (step_kernels.odometers, past_edge_end, moved_on; the calls from Python still use
-// those): right after SUMO's step, every distinct piece of work pays again for the caches
-// SUMO emptied, and one pass pays once.  Its arithmetic is theirs, operation for
+// also does the little arithmetic and the lookups between them that four compiled loops
+// and Python's lookups did (step_kernels.odometers, past_edge_end, moved_on, enter_edges;
+// the calls from Python still use those): right after SUMO's step, every distinct piece
+// of work pays again for the caches SUMO emptied, and one pass pays once.  Its arithmetic is theirs, operation for
 // operation, with no fused multiply-adds (-ffp-contract=off), so the odometers round as
 // numba's do.
 //
@@ -157,21 +157,26 @@ PyObject* get_speeds(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
-// The vehicle table sense() reads and writes: a value per running vehicle in each array
+// The vehicle table sense() reads and writes: a value per running vehicle in each column
 struct Fleet {
-    Buffer v_prev, odo, end_odo, polling, corridors, route_index;
+    static constexpr int N = 8;
+    Buffer v_prev, odo, end_odo, polling, corridors, route_index, edge, entry_odo;
     Py_ssize_t n = 0;
 
-    bool take(PyObject* const obj[6], Py_ssize_t n_ids) {
-        if (!v_prev.take(obj[0], "v_prev", 'd', false) || !odo.take(obj[1], "odo", 'd', true) ||
-            !end_odo.take(obj[2], "end_odo", 'd', false) ||
-            !polling.take(obj[3], "polling", '?', true) ||
-            !corridors.take(obj[4], "corridors", '?', false) ||
-            !route_index.take(obj[5], "route_index", 'q', false))
+    bool take(PyObject* columns, Py_ssize_t n_ids) {
+        Buffer* all[N] = {&v_prev, &odo, &end_odo, &polling, &corridors, &route_index, &edge,
+                          &entry_odo};
+        const char* names[N] = {"v_prev", "odo", "end_odo", "polling", "corridors",
+                                "route_index", "edge", "entry_odo"};
+        const char kinds[N] = {'d', 'd', 'd', '?', '?', 'q', 'q', 'd'};
+        const bool writes[N] = {false, true, true, true, false, true, true, true};
+        if (!PyTuple_Check(columns) || PyTuple_GET_SIZE(columns) != N) {
+            PyErr_SetString(PyExc_TypeError, "columns: a tuple of the fleet's 8 columns");
             return false;
-        const Buffer* all[6] = {&v_prev, &odo, &end_odo, &polling, &corridors, &route_index};
-        const char* names[6] = {"v_prev", "odo", "end_odo", "polling", "corridors", "route_index"};
-        for (int k = 0; k < 6; ++k) {
+        }
+        for (int k = 0; k < N; ++k) {
+            if (!all[k]->take(PyTuple_GET_ITEM(columns, k), names[k], kinds[k], writes[k]))
+                return false;
             if (all[k]->size() != n_ids) {
                 PyErr_Format(PyExc_ValueError, "%s: %zd values for %zd ids", names[k],
                              all[k]->size(), n_ids);
@@ -183,75 +188,164 @@ struct Fleet {
     }
 };
 
-// sense's outputs: a value per vehicle (speeds, moved, odo0), per vehicle at most (crossed,
-// movers, their route indices r1 and lane positions pos)
-struct Sensed {
-    Buffer speeds, moved, odo0, crossed, movers, r1, pos;
+// What sense() looks up to move a vehicle onto its next route edge (sumo_calls.Tracks):
+// each vehicle's route as edge indices, each lane's edge and length, each edge's length
+struct Tracks {
+    PyObject *routes, *lane_edge, *lane_length, *edge_length;
 
-    bool take(PyObject* const obj[7], Py_ssize_t n) {
-        Buffer* all[7] = {&speeds, &moved, &odo0, &crossed, &movers, &r1, &pos};
-        const char* names[7] = {"speeds", "moved", "odo0", "crossed", "movers", "r1", "pos"};
-        const char kinds[7] = {'d', 'd', 'd', 'q', 'q', 'q', 'd'};
-        for (int k = 0; k < 7; ++k) {
-            if (!all[k]->take(obj[k], names[k], kinds[k], true)) return false;
+    bool take(PyObject* obj) {
+        if (!PyTuple_Check(obj) || PyTuple_GET_SIZE(obj) != 4) {
+            PyErr_SetString(PyExc_TypeError, "tracks: (routes, lane_edge, lane_length, "
+                                             "edge_length)");
+            return false;
+        }
+        routes = PyTuple_GET_ITEM(obj, 0);
+        lane_edge = PyTuple_GET_ITEM(obj, 1);
+        lane_length = PyTuple_GET_ITEM(obj, 2);
+        edge_length = PyTuple_GET_ITEM(obj, 3);
+        if (!PyDict_Check(routes) || !PyDict_Check(lane_edge) || !PyDict_Check(lane_length) ||
+            !PyList_Check(edge_length)) {
+            PyErr_SetString(PyExc_TypeError, "tracks: three dicts and a list");
+            return false;
+        }
+        return true;
+    }
+    // the edge index at route index r of vehicle ``id``'s route (-1 past its end)
+    bool edge_at(PyObject* id, int64_t r, int64_t& edge) const {
+        PyObject* route = PyDict_GetItemWithError(routes, id);
+        if (route == nullptr) {
+            if (!PyErr_Occurred()) PyErr_Format(PyExc_KeyError, "routes: no route for %R", id);
+            return false;
+        }
+        if (!PyTuple_Check(route)) {
+            PyErr_Format(PyExc_TypeError, "routes: %R's route is not a tuple", id);
+            return false;
+        }
+        if (r >= PyTuple_GET_SIZE(route)) {
+            edge = -1;
+            return true;
+        }
+        edge = PyLong_AsLongLong(PyTuple_GET_ITEM(route, static_cast<Py_ssize_t>(r)));
+        return !(edge == -1 && PyErr_Occurred());
+    }
+    // the lane's edge (-2 for a lane not in the network's table: an internal one, say)
+    bool lane_edge_of(PyObject* lane, int64_t& edge) const {
+        PyObject* e = PyDict_GetItemWithError(lane_edge, lane);
+        if (e == nullptr) {
+            edge = -2;
+            return !PyErr_Occurred();
+        }
+        edge = PyLong_AsLongLong(e);
+        return !(edge == -1 && PyErr_Occurred());
+    }
+    // the lane's length, or its edge's for a lane unknown [m]
+    bool length_of(PyObject* lane, int64_t edge, double& length) const {
+        PyObject* x = PyDict_GetItemWithError(lane_length, lane);
+        if (x == nullptr) {
+            if (PyErr_Occurred()) return false;
+            if (edge < 0 || edge >= PyList_GET_SIZE(edge_length)) {
+                PyErr_Format(PyExc_IndexError, "edge_length: no edge %lld",
+                             static_cast<long long>(edge));
+                return false;
+            }
+            x = PyList_GET_ITEM(edge_length, static_cast<Py_ssize_t>(edge));
+        }
+        length = PyFloat_AsDouble(x);
+        return !(length == -1.0 && PyErr_Occurred());
+    }
+};
+
+// sense's outputs: a value per vehicle (speeds, moved, odo0), and three lists of tuples
+struct Sensed {
+    Buffer speeds, moved, odo0;
+    PyObject *crossed = nullptr, *entered = nullptr, *stale = nullptr;
+
+    Sensed() = default;
+    Sensed(const Sensed&) = delete;
+    Sensed& operator=(const Sensed&) = delete;
+    ~Sensed() {
+        Py_XDECREF(crossed);
+        Py_XDECREF(entered);
+        Py_XDECREF(stale);
+    }
+    bool take(PyObject* const obj[3], Py_ssize_t n) {
+        Buffer* all[3] = {&speeds, &moved, &odo0};
+        const char* names[3] = {"speeds", "moved", "odo0"};
+        for (int k = 0; k < 3; ++k) {
+            if (!all[k]->take(obj[k], names[k], 'd', true)) return false;
             if (all[k]->size() < n) {
                 PyErr_Format(PyExc_ValueError, "%s: room for %zd values, %zd vehicles",
                              names[k], all[k]->size(), n);
                 return false;
             }
         }
-        return true;
+        crossed = PyList_New(0);
+        entered = PyList_New(0);
+        stale = PyList_New(0);
+        return crossed != nullptr && entered != nullptr && stale != nullptr;
+    }
+    // a tuple built by Py_BuildValue(format, ...) appended to ``list``
+    template <typename... A>
+    static bool add(PyObject* list, const char* format, A... values) {
+        PyObject* t = Py_BuildValue(format, values...);
+        if (t == nullptr) return false;
+        const int r = PyList_Append(list, t);
+        Py_DECREF(t);
+        return r == 0;
+    }
+    PyObject* result() {  // (crossed, entered, stale), handed over
+        PyObject* out = PyTuple_Pack(3, crossed, entered, stale);
+        return out;
     }
 };
 
-// sense(ids, v_prev, odo, end_odo, polling, corridors, route_index, dt, ballistic,
-//       speeds, moved, odo0, crossed, movers, r1, pos) -> (n_crossed, lanes)
+// sense(ids, columns, dt, ballistic, tracks, speeds, moved, odo0) -> (crossed, entered, stale)
 //
-// Stage 2 and stage 3's first look, a vehicle at a time (the arithmetic of
-// step_kernels.odometers, past_edge_end and moved_on, in their order):
+// Stages 2 and 3 up to the corridors' events, a vehicle at a time (the arithmetic of
+// step_kernels.odometers, past_edge_end, moved_on and enter_edges, in their order);
+// ``columns`` are the fleet's (v_prev, odo, end_odo, polling, corridors, route_index, edge,
+// entry_odo), ``tracks`` the lookups of sumo_calls.Tracks:
 // - speeds[i] = getSpeed; moved[i], the distance of SUMO's position update; odo0[i] the
 //   odometer before; odo[i] advances by it;
-// - past its edge's end: crossed lists it on getting there if its route runs a corridor
-//   (polling marks it), and getRouteIndex; moved on to a next route edge, movers and r1
-//   list it, pos its getLanePosition, and lanes (a list) its getLaneID.
+// - past its edge's end, polling marks it, and on getting there a vehicle whose route runs a
+//   corridor is listed in crossed as (row, route index, its edge's end) of the edge left;
+// - then getRouteIndex; a vehicle that moved on to a next route index has its getLaneID and
+//   getLanePosition.  Where its lane is on the edge its route known has there, it enters the
+//   edge: its route_index, edge, entry_odo and end_odo (by the lane's length) are the new
+//   edge's, polling ends, and one whose route runs a corridor is listed in entered as (row,
+//   route index left, route index entered, entry odometer).  Where it is not, SUMO replaced
+//   its route: stale lists it as (row, route index, lane, position), for the controller.
 // Only getters are called, so the interleaving leaves every value as the Python calls,
 // each kind in its own pass, give it.
 PyObject* sense(PyObject*, PyObject* args) {
-    PyObject *ids_obj, *in[6], *out[7];
+    PyObject *ids_obj, *columns, *tracks_obj, *out[3];
     double dt;
     int ballistic;
-    if (!check_bound() ||
-        !PyArg_ParseTuple(args, "OOOOOOOdpOOOOOOO", &ids_obj, &in[0], &in[1], &in[2], &in[3],
-                          &in[4], &in[5], &dt, &ballistic, &out[0], &out[1], &out[2], &out[3],
-                          &out[4], &out[5], &out[6]))
+    if (!check_bound() || !PyArg_ParseTuple(args, "OOdpOOOO", &ids_obj, &columns, &dt,
+                                            &ballistic, &tracks_obj, &out[0], &out[1], &out[2]))
         return nullptr;
     Ids ids(ids_obj);
     Fleet f;
+    Tracks tracks;
     Sensed o;
-    if (!ids.check() || !f.take(in, ids.size()) || !o.take(out, ids.size())) return nullptr;
+    if (!ids.check() || !f.take(columns, ids.size()) || !tracks.take(tracks_obj) ||
+        !o.take(out, ids.size()))
+        return nullptr;
     const double* v_prev = static_cast<const double*>(f.v_prev.data());
     double* odo = static_cast<double*>(f.odo.data());
-    const double* end_odo = static_cast<const double*>(f.end_odo.data());
+    double* end_odo = static_cast<double*>(f.end_odo.data());
     bool* polling = static_cast<bool*>(f.polling.data());
     const bool* corridors = static_cast<const bool*>(f.corridors.data());
-    const int64_t* route_index = static_cast<const int64_t*>(f.route_index.data());
+    int64_t* route_index = static_cast<int64_t*>(f.route_index.data());
+    int64_t* edge_col = static_cast<int64_t*>(f.edge.data());
+    double* entry_odo = static_cast<double*>(f.entry_odo.data());
     double* speeds = static_cast<double*>(o.speeds.data());
     double* moved = static_cast<double*>(o.moved.data());
     double* odo0 = static_cast<double*>(o.odo0.data());
-    int64_t* crossed = static_cast<int64_t*>(o.crossed.data());
-    int64_t* movers = static_cast<int64_t*>(o.movers.data());
-    int64_t* r1 = static_cast<int64_t*>(o.r1.data());
-    double* pos = static_cast<double*>(o.pos.data());
-    PyObject* lanes = PyList_New(0);
-    if (lanes == nullptr) return nullptr;
-    Py_ssize_t n_crossed = 0, n_movers = 0;
     std::string id;
     try {
         for (Py_ssize_t i = 0; i < f.n; ++i) {
-            if (!ids.get(i, id)) {
-                Py_DECREF(lanes);
-                return nullptr;
-            }
+            if (!ids.get(i, id)) return nullptr;
             const double v = sumo.getSpeed(id);
             const double d = (ballistic ? 0.5 * (v + v_prev[i]) : v) * dt;
             speeds[i] = v;
@@ -261,29 +355,46 @@ PyObject* sense(PyObject*, PyObject* args) {
             if (!(odo[i] >= end_odo[i])) continue;
             if (!polling[i]) {
                 polling[i] = true;
-                if (corridors[i]) crossed[n_crossed++] = i;
+                if (corridors[i] && !Sensed::add(o.crossed, "(nLd)", i,
+                                                 static_cast<long long>(route_index[i]),
+                                                 end_odo[i]))
+                    return nullptr;
             }
             const int64_t r = sumo.getRouteIndex(id);
             if (r == route_index[i] || r < 0) continue;
-            const std::string lane = sumo.getLaneID(id);
-            PyObject* s = PyUnicode_FromStringAndSize(lane.data(),
-                                                      static_cast<Py_ssize_t>(lane.size()));
-            if (s == nullptr || PyList_Append(lanes, s) != 0) {
-                Py_XDECREF(s);
-                Py_DECREF(lanes);
-                return nullptr;
+            const std::string lane_id = sumo.getLaneID(id);
+            const double pos = sumo.getLanePosition(id);
+            PyObject* lane = PyUnicode_FromStringAndSize(
+                lane_id.data(), static_cast<Py_ssize_t>(lane_id.size()));
+            if (lane == nullptr) return nullptr;
+            PyObject* vid = PyList_GET_ITEM(ids_obj, i);
+            int64_t edge, on_lane;
+            double length = 0.0;
+            bool ok = tracks.edge_at(vid, r, edge) && tracks.lane_edge_of(lane, on_lane);
+            if (ok && on_lane == edge) {
+                ok = tracks.length_of(lane, edge, length);
+                if (ok) {
+                    const double entry = odo[i] - pos;
+                    const int64_t r0 = route_index[i];
+                    route_index[i] = r;
+                    edge_col[i] = edge;
+                    entry_odo[i] = entry;
+                    end_odo[i] = entry + length;
+                    polling[i] = false;
+                    if (corridors[i])
+                        ok = Sensed::add(o.entered, "(nLLd)", i, static_cast<long long>(r0),
+                                         static_cast<long long>(r), entry);
+                }
+            } else if (ok) {
+                ok = Sensed::add(o.stale, "(nLOd)", i, static_cast<long long>(r), lane, pos);
             }
-            Py_DECREF(s);
-            movers[n_movers] = i;
-            r1[n_movers] = r;
-            pos[n_movers] = sumo.getLanePosition(id);
-            ++n_movers;
+            Py_DECREF(lane);
+            if (!ok) return nullptr;
         }
     } catch (const std::exception& e) {
-        Py_DECREF(lanes);
         return fail(e);
     }
-    return Py_BuildValue("nN", n_crossed, lanes);
+    return o.result();
 }
 
 // send(ids, rows, values, sent): setter(ids[rows[k]], values[k]) in the order of rows, each
@@ -360,9 +471,9 @@ PyMethodDef methods[] = {
     {"get_speeds", get_speeds, METH_VARARGS,
      "get_speeds(ids, out): out[i] = vehicle.getSpeed(ids[i])"},
     {"sense", sense, METH_VARARGS,
-     "sense(ids, v_prev, odo, end_odo, polling, corridors, route_index, dt, ballistic, speeds, "
-     "moved, odo0, crossed, movers, r1, pos) -> (n_crossed, lanes): getSpeed of every "
-     "vehicle, its odometer, and the next edge of those past their edge's end"},
+     "sense(ids, columns, dt, ballistic, tracks, speeds, moved, odo0) -> (crossed, entered, "
+     "stale): getSpeed of every vehicle, its odometer, and the next edge of those past their "
+     "edge's end"},
     {"send_speeds", send<&Functions::setSpeed>, METH_VARARGS,
      "send_speeds(ids, rows, values, sent): vehicle.setSpeed(ids[rows[k]], values[k]), "
      "noted in sent[rows[k]]"},

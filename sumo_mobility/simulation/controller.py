@@ -49,7 +49,7 @@ from . import corridors as corr
 from .errors import SimulationError
 from .fleet import PAPER, PHYSICAL, SUMO, Fleet
 from .net_arrays import NetArrays
-from .sumo_calls import Sensed, sumo_call, vehicle_calls
+from .sumo_calls import Sensed, Tracks, sumo_call, vehicle_calls
 
 #: speedMode bits: 0 safe speed, 2 maximum deceleration, 3 right of way, 4 brake for red
 #: lights; speed limits are kept (bit 6 off).  SUMO's safe speed also bounds each step's
@@ -148,6 +148,7 @@ class Controller:
         self._route_rows: dict[tuple, tuple] = {}  # a route's edges → their indices
         self._every_row = np.arange(0)  # a range, sliced for "all rows" as an index
         self._edge_length = net.length.tolist()  # per edge [m], for Python's lookups
+        self.tracks = Tracks(self.routes, net.lane_edge, net.lane_length, self._edge_length)
         # here, not at the top: numba's import takes most of a second, and only a run
         # needs the compiled stages (not `sumo-mobility iri show`, say)
         from . import step_kernels
@@ -443,63 +444,61 @@ class Controller:
     def sumo_speeds(self) -> Sensed:
         """Each running vehicle's speed after SUMO's step [m/s], the distance it moved [m]
         (SUMO's own position update) and its odometer before [m], the odometers advanced;
-        and stage 3's first look: who is past its edge's end, and of those who moved on to
-        a next route edge, and onto which lane (``sumo_calls``' ``sense``, one C++ loop
-        where it is built)."""
-        return self.calls.sense(self.fleet, self.dt, self.ballistic)
+        and stage 3 up to the corridors' events: who got past its edge's end, and who
+        moved on to a next route edge, entered (its columns updated), or stale (SUMO
+        replaced its route) (``sumo_calls``' ``sense``, one C++ loop where it is built)."""
+        return self.calls.sense(self.fleet, self.dt, self.ballistic, self.tracks)
 
     # -- 3. the edge, and the IRI, under each vehicle -------------------------------------
     def track_edges(self, t0: float, seen: Sensed) -> None:
-        """Move the vehicles SUMO moved on to a next route edge onto it, dating corridor
-        entries and exits within the step (``seen``: what :meth:`sumo_speeds` found)."""
-        f, odo0 = self.fleet, seen.odo0
+        """Date the corridor entries and exits of the step from what :meth:`sumo_speeds`
+        found (``seen``), and move the vehicles whose routes SUMO replaced onto theirs."""
+        f, odo0, trav = self.fleet, seen.odo0, self.trav
         # a vehicle starts polling getRouteIndex at its edge's end and stops only when its
         # next edge (and end) is known
-        for i in seen.crossed.tolist():  # a corridor's last edge left
+        for i, r, end in seen.crossed:  # a corridor's last edge left
             vid = f.ids[i]
             for ci, _k0, k1 in self.route_corridors[vid]:
-                if f.route_index[i] == k1:
-                    self.trav.exit(vid, ci, self._time_at(f.end_odo[i], t0, odo0[i],
-                                                          f.odo[i]), f.end_odo[i])
-        rows, r1, lanes, pos = seen.movers, seen.r1, seen.lanes, seen.pos
-        if rows.size:
-            ids = list(map(f.ids.__getitem__, rows.tolist()))
-            edge = self._edges_at(ids, r1.tolist())
-            # the lane SUMO has a vehicle on is on the route known, or SUMO replaced it
-            # (a handful of vehicles a step: Python's loop, not numpy's calls)
-            on_lane = list(map(self.net.lane_edge.get, lanes, repeat(-2)))
-            if on_lane != edge:
-                stale = [k for k, (a, b) in enumerate(zip(on_lane, edge)) if a != b]
-                rows, r1, ids, lanes, pos, edge = self._follow_replaced_routes(
-                    rows, r1, ids, lanes, pos, edge, stale)
-            if rows.size:
-                self._routes_advanced(rows, r1, ids, lanes, pos, edge, t0, odo0)
+                if r == k1:
+                    trav.exit(vid, ci, self._time_at(end, t0, odo0[i], f.odo[i]), end)
+        entered = seen.entered
+        if seen.stale:  # in row order with the others', as if all had entered together
+            entered = sorted(entered + self._follow_replaced_routes(seen.stale))
+        for i, r0, r1, entry in entered:
+            self._corridor_events(i, f.ids[i], r0, r1, t0, odo0[i], entry, f.odo[i])
 
     def _edges_at(self, ids: list, r: list) -> list:
         """The edge index of each vehicle's route at route index ``r`` (-1 past its end)."""
         routes = self.routes
-        try:
-            return list(map(tuple.__getitem__, map(routes.__getitem__, ids), r))
-        except IndexError:  # an index past the end of a route known: SUMO replaced it
-            return [routes[v][k] if k < len(routes[v]) else -1 for v, k in zip(ids, r)]
+        return [routes[v][k] if k < len(routes[v]) else -1 for v, k in zip(ids, r)]
 
-    def _follow_replaced_routes(self, rows, r1, ids, lanes, pos, edge, stale) -> tuple:
-        """Vehicles ``rows`` (``ids``, on ``lanes`` at ``pos``), whose route index changed to
-        ``r1``, where ``edge``, the edge at ``r1`` on the route known, isn't the lane's at
-        positions ``stale``: SUMO replaced their routes (a rerouting device, TraCI's
-        ``changeTarget`` or ``setRoute``; route ids can't tell, SUMO reuses them).  Those
-        take their new route; returns (rows, r1, ids, lanes, pos, edge) of the vehicles that
-        moved onto a next edge (a replaced route can renumber the current one)."""
+    def _follow_replaced_routes(self, stale: list) -> list:
+        """Vehicles that moved on to a route index whose edge, on the route known, isn't
+        their lane's (``stale``: row, route index, lane, position): SUMO replaced their
+        routes (a rerouting device, TraCI's ``changeTarget`` or ``setRoute``; route ids
+        can't tell, SUMO reuses them).  Each takes its new route, and those that moved onto
+        a next edge of it enter it; returns their ``Sensed.entered`` tuples (a replaced
+        route can renumber the current edge, so some may not have moved on)."""
         f = self.fleet
-        for k in stale:
-            self._take_new_route(int(rows[k]), ids[k], int(r1[k]))
-            edge[k] = self._edges_at([ids[k]], [int(r1[k])])[0]
-        moved = np.flatnonzero((r1 != f.route_index[rows]) & (np.array(edge) >= 0))
-        if moved.size == rows.size:
-            return rows, r1, ids, lanes, pos, edge
-        keep = moved.tolist()
-        return (rows[moved], r1[moved], [ids[k] for k in keep], [lanes[k] for k in keep],
-                pos[moved], [edge[k] for k in keep])
+        rows, r1, lanes, pos = map(list, zip(*stale))
+        ids = [f.ids[i] for i in rows]
+        for i, vid, r in zip(rows, ids, r1):
+            self._take_new_route(i, vid, r)
+        edge = self._edges_at(ids, r1)
+        keep = [k for k, (i, r, e) in enumerate(zip(rows, r1, edge))
+                if r != f.route_index[i] and e >= 0]
+        if not keep:
+            return []
+        net = self.net
+        lane_len = [net.lane_length.get(lanes[k], self._edge_length[edge[k]]) for k in keep]
+        at, r0, entry = self._kernels.enter_edges(
+            np.array([rows[k] for k in keep], np.int64), np.array([r1[k] for k in keep],
+                                                                   np.int64),
+            np.array([edge[k] for k in keep], np.int64), np.array([pos[k] for k in keep]),
+            np.array(lane_len), f.odo, f.corridors, f.route_index, f.edge, f.entry_odo,
+            f.end_odo, f.polling)
+        return [(rows[keep[j]], int(r0[j]), r1[keep[j]], float(entry[j]))
+                for j in at.tolist()]
 
     def _take_new_route(self, i: int, vid: str, r1: int) -> None:
         """Vehicle row ``i`` drives a replaced route now, at route index ``r1``: its edge
@@ -534,24 +533,6 @@ class Controller:
             trav.route_runs(ci)
         self.route_corridors[vid] = sorted(mine.values())
         f.corridors[i] = bool(mine)
-
-    def _routes_advanced(self, rows: np.ndarray, r1: np.ndarray, ids: list, lanes: list,
-                         pos: np.ndarray, edge: list, t0: float, odo0: np.ndarray) -> None:
-        """The fronts of vehicles ``rows`` (``ids``, on ``lanes`` at ``pos`` [m]) moved onto
-        route edges ``r1`` (edge indices ``edge``) during the step ending now: where they
-        entered their new edge and where they leave it."""
-        f, net = self.fleet, self.net
-        n = len(ids)
-        # the lane's length (an edge's lanes may differ), or the edge's for a lane unknown
-        lane_len = np.fromiter(map(net.lane_length.get, lanes,
-                                   map(self._edge_length.__getitem__, edge)), float, n)
-        corridor_at, r0, entry = self._kernels.enter_edges(
-            rows, r1, np.array(edge, np.int64), pos, lane_len, f.odo, f.corridors,
-            f.route_index, f.edge, f.entry_odo, f.end_odo, f.polling)
-        for k in corridor_at.tolist():
-            i = int(rows[k])
-            self._corridor_events(i, ids[k], int(r0[k]), int(r1[k]), t0, odo0[i], entry[k],
-                                  f.odo[i])
 
     def _corridor_events(self, i: int, vid: str, r0: int, r1: int, t0: float, odo0: float,
                          entry: float, odo: float) -> None:

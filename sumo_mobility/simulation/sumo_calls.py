@@ -56,17 +56,30 @@ def _drain(calls) -> None:
     deque(calls, maxlen=0)
 
 
+class Tracks(NamedTuple):
+    """What the step's first look reads to move a vehicle onto its next route edge."""
+
+    routes: dict  #: vehicle id → its route's edge indices (a tuple of ints)
+    lane_edge: dict  #: lane id → its edge's index
+    lane_length: dict  #: lane id → its length [m]
+    edge_length: list  #: each edge's length [m] (for a lane not in ``lane_length``)
+
+
 class Sensed(NamedTuple):
     """What the step's first look at its vehicles found (:meth:`PythonCalls.sense`)."""
 
     speeds: np.ndarray  #: each vehicle's speed after SUMO's step [m/s]
     moved: np.ndarray  #: the distance SUMO's position update moved it [m]
     odo0: np.ndarray  #: its odometer before the step [m]
-    crossed: np.ndarray  #: rows that got past their edge's end, on a corridor's route
-    movers: np.ndarray  #: rows that moved on to a next route edge
-    r1: np.ndarray  #: their route indices now
-    lanes: list  #: their lanes (lane ids)
-    pos: np.ndarray  #: their positions on them [m]
+    #: (row, route index, edge's end odometer [m]) of each vehicle on a corridor's route
+    #: that got past its edge's end, as they were then
+    crossed: list
+    #: (row, route index left, route index entered, entry odometer [m]) of each vehicle on
+    #: a corridor's route that moved on to a next route edge (its columns updated)
+    entered: list
+    #: (row, route index, lane id, lane position [m]) of each that moved on to a route
+    #: index whose edge, on the route known, isn't its lane's: SUMO replaced the route
+    stale: list
 
 
 class PythonCalls:
@@ -89,24 +102,52 @@ class PythonCalls:
         """Each vehicle's speed [m/s], in the order of ``ids``."""
         return np.fromiter(map(self._get_speed, ids), float, len(ids))
 
-    def sense(self, fleet, dt: float, ballistic: bool) -> Sensed:
-        """Stage 2 and stage 3's first look: each vehicle's speed (``getSpeed``), the distance
-        SUMO's position update moved it and its odometer, advanced (``fleet.odo``); of those
-        past their edge's end (marked ``fleet.polling``) the route index (``getRouteIndex``),
-        and of those that moved on to a next route edge the lane and position
-        (``getLaneID``, ``getLanePosition``)."""
+    def sense(self, fleet, dt: float, ballistic: bool, tracks: Tracks) -> Sensed:
+        """Stage 2 and stage 3 up to the corridors' events: each vehicle's speed
+        (``getSpeed``), the distance SUMO's position update moved it and its odometer,
+        advanced (``fleet.odo``); of those past their edge's end (marked ``fleet.polling``)
+        the route index (``getRouteIndex``), and of those that moved on to a next route
+        index the lane and position (``getLaneID``, ``getLanePosition``); those whose lane
+        is on their route's edge there enter it (``fleet.route_index``, ``edge``,
+        ``entry_odo``, ``end_odo``, ``polling``), the others are listed as stale."""
         f, k = fleet, self._kernels
         ids = f.ids
         speeds = self.get_speeds(ids)
         moved, odo0 = k.odometers(speeds, f.v_prev, f.odo, dt, ballistic)
         poll, crossed = k.past_edge_end(f.odo, f.end_odo, f.polling, f.corridors)
+        crossed_now = list(zip(crossed.tolist(), f.route_index[crossed].tolist(),
+                               f.end_odo[crossed].tolist()))
         r1 = np.fromiter(map(self._get_route_index, map(ids.__getitem__, poll.tolist())),
                          np.int64, poll.size)
         _at, movers, r1 = k.moved_on(poll, r1, f.route_index)
-        which = list(map(ids.__getitem__, movers.tolist()))
+        entered, stale = self._onto_next_edges(f, tracks, movers.tolist(), r1.tolist())
+        return Sensed(speeds, moved, odo0, crossed_now, entered, stale)
+
+    def _onto_next_edges(self, fleet, tracks: Tracks, rows: list, r1: list) -> tuple:
+        """Fleet rows ``rows``, moved on to route indices ``r1``: (entered, stale) of
+        :class:`Sensed`, those entered moved onto their edges
+        (``step_kernels.enter_edges``)."""
+        f = fleet
+        which = list(map(f.ids.__getitem__, rows))
         lanes = list(map(self._get_lane_id, which))
-        pos = np.fromiter(map(self._get_lane_position, which), float, movers.size)
-        return Sensed(speeds, moved, odo0, crossed, movers, r1, lanes, pos)
+        pos = list(map(self._get_lane_position, which))
+        on, stale = [], []  # each onto its route's next edge, or SUMO replaced the route
+        for i, vid, r, lane, x in zip(rows, which, r1, lanes, pos):
+            route = tracks.routes[vid]
+            edge = route[r] if r < len(route) else -1
+            if tracks.lane_edge.get(lane, -2) == edge:
+                on.append((i, r, edge, x, tracks.lane_length.get(lane,
+                                                                  tracks.edge_length[edge])))
+            else:
+                stale.append((i, r, lane, x))
+        if not on:
+            return [], stale
+        rows_on, r1_on, edge_on, pos_on, length_on = zip(*on)
+        at, r0, entry = self._kernels.enter_edges(
+            np.array(rows_on, np.int64), np.array(r1_on, np.int64), np.array(edge_on, np.int64),
+            np.array(pos_on), np.array(length_on), f.odo, f.corridors, f.route_index, f.edge,
+            f.entry_odo, f.end_odo, f.polling)
+        return [(rows_on[j], int(r0[j]), r1_on[j], float(entry[j])) for j in at.tolist()], stale
 
     def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray,
              sent: np.ndarray) -> None:
@@ -135,21 +176,16 @@ class CompiledCalls:
             raise self._error(str(exc)) from None
         return out
 
-    def sense(self, fleet, dt: float, ballistic: bool) -> Sensed:
+    def sense(self, fleet, dt: float, ballistic: bool, tracks: Tracks) -> Sensed:
         f = fleet
-        n = len(f.ids)
-        values, rows = np.empty((4, n)), np.empty((3, n), np.int64)  # two allocations
-        speeds, moved, odo0, pos = values
-        crossed, movers, r1 = rows
+        speeds, moved, odo0 = np.empty((3, len(f.ids)))  # one allocation
         try:
-            n_crossed, lanes = self._m.sense(
-                f.ids, f.v_prev, f.odo, f.end_odo, f.polling, f.corridors, f.route_index,
-                dt, ballistic, speeds, moved, odo0, crossed, movers, r1, pos)
+            crossed, entered, stale = self._m.sense(
+                f.ids, (f.v_prev, f.odo, f.end_odo, f.polling, f.corridors, f.route_index,
+                        f.edge, f.entry_odo), dt, ballistic, tracks, speeds, moved, odo0)
         except RuntimeError as exc:
             raise self._error(str(exc)) from None
-        m = len(lanes)
-        return Sensed(speeds, moved, odo0, crossed[:n_crossed], movers[:m], r1[:m], lanes,
-                      pos[:m])
+        return Sensed(speeds, moved, odo0, crossed, entered, stale)
 
     def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray,
              sent: np.ndarray) -> None:
