@@ -60,6 +60,8 @@ COLUMNS = {
 _BLOCKS = {dt: [k for k, (d, shape) in COLUMNS.items() if d is dt and shape == ()]
            for dt in (np.float64, np.int64, np.bool_)}
 _INITIAL_CAPACITY = 64
+#: the most fleet sizes whose column views are kept (about 4 KB of view objects each)
+_VIEW_CACHE_SIZES = 128
 
 
 class Fleet:
@@ -100,17 +102,27 @@ class Fleet:
                 new[key][:, :n] = blk[:, :n]
         self.__dict__["_blocks"] = new
         self.__dict__["_column_blocks"] = [new[dt] for dt in _BLOCKS]
+        self.__dict__["_view_cache"] = {}  # views of the old blocks: gone with them
         self.__dict__["_cap"] = cap
         self._views()
 
     def _views(self) -> None:
-        """The column views of the first ``len(self)`` rows, as instance attributes (one
-        slice per block, its rows taken apart in C: a step calls this twice, just after
-        SUMO's step, where every distinct numpy call pays again for cold caches)."""
-        d, n, blocks = self.__dict__, self._n, self._blocks
-        d["z"] = blocks["z"][:n]
-        for dt, names in _BLOCKS.items():
-            d.update(zip(names, blocks[dt][:, :n]))
+        """The column views of the first ``len(self)`` rows, as instance attributes.
+
+        A step calls this twice, just after SUMO's step, where every distinct numpy call
+        pays again for cold caches, and making the views is 30-odd numpy calls.  The
+        fleet's size wanders within a few dozen of its mean, so the views of each size are
+        kept (until the blocks are reallocated) and, met again, are one dict update."""
+        d, n, cache = self.__dict__, self._n, self._view_cache
+        views = cache.get(n)
+        if views is None:
+            if len(cache) >= _VIEW_CACHE_SIZES:  # a fleet on the move: stay bounded
+                cache.clear()
+            blocks = self._blocks
+            views = cache[n] = {"z": blocks["z"][:n]}
+            for dt, names in _BLOCKS.items():
+                views.update(zip(names, blocks[dt][:, :n]))
+        d.update(views)
 
     @property
     def kind(self) -> str:
