@@ -49,7 +49,7 @@ from . import corridors as corr
 from .errors import SimulationError
 from .fleet import PAPER, PHYSICAL, SUMO, Fleet
 from .net_arrays import NetArrays
-from .sumo_calls import Sensed, Tracks, sumo_call, vehicle_calls
+from .sumo_calls import Sensed, Tracks, enter_edges, sumo_call, vehicle_calls
 
 #: speedMode bits: 0 safe speed, 2 maximum deceleration, 3 right of way, 4 brake for red
 #: lights; speed limits are kept (bit 6 off).  SUMO's safe speed also bounds each step's
@@ -485,20 +485,10 @@ class Controller:
         for i, vid, r in zip(rows, ids, r1):
             self._take_new_route(i, vid, r)
         edge = self._edges_at(ids, r1)
-        keep = [k for k, (i, r, e) in enumerate(zip(rows, r1, edge))
-                if r != f.route_index[i] and e >= 0]
-        if not keep:
-            return []
-        net = self.net
-        lane_len = [net.lane_length.get(lanes[k], self._edge_length[edge[k]]) for k in keep]
-        at, r0, entry = self._kernels.enter_edges(
-            np.array([rows[k] for k in keep], np.int64), np.array([r1[k] for k in keep],
-                                                                   np.int64),
-            np.array([edge[k] for k in keep], np.int64), np.array([pos[k] for k in keep]),
-            np.array(lane_len), f.odo, f.corridors, f.route_index, f.edge, f.entry_odo,
-            f.end_odo, f.polling)
-        return [(rows[keep[j]], int(r0[j]), r1[keep[j]], float(entry[j]))
-                for j in at.tolist()]
+        lane_length = self.net.lane_length
+        return enter_edges(f, [(i, r, e, x, lane_length.get(lane, self._edge_length[e]))
+                               for i, r, e, lane, x in zip(rows, r1, edge, lanes, pos)
+                               if r != f.route_index[i] and e >= 0])
 
     def _take_new_route(self, i: int, vid: str, r1: int) -> None:
         """Vehicle row ``i`` drives a replaced route now, at route index ``r1``: its edge

@@ -82,6 +82,22 @@ class Sensed(NamedTuple):
     stale: list
 
 
+def enter_edges(fleet, on: list) -> list:
+    """Vehicles that moved on enter their next edges (``on``: row, route index, edge index,
+    lane position [m], lane length [m] of each; ``step_kernels.enter_edges``); returns the
+    :attr:`Sensed.entered` tuples of those whose routes run a corridor."""
+    if not on:
+        return []
+    from . import step_kernels  # here, not at the top: numba's import takes most of a second
+    f = fleet
+    rows, r1, edge, pos, length = zip(*on)
+    at, r0, entry = step_kernels.enter_edges(
+        np.array(rows, np.int64), np.array(r1, np.int64), np.array(edge, np.int64),
+        np.array(pos), np.array(length), f.odo, f.corridors, f.route_index, f.edge,
+        f.entry_odo, f.end_odo, f.polling)
+    return [(rows[j], int(r0[j]), r1[j], float(entry[j])) for j in at.tolist()]
+
+
 class PythonCalls:
     """The calls from Python, one binding call per vehicle (libsumo's or TraCI's)."""
 
@@ -125,8 +141,7 @@ class PythonCalls:
 
     def _onto_next_edges(self, fleet, tracks: Tracks, rows: list, r1: list) -> tuple:
         """Fleet rows ``rows``, moved on to route indices ``r1``: (entered, stale) of
-        :class:`Sensed`, those entered moved onto their edges
-        (``step_kernels.enter_edges``)."""
+        :class:`Sensed`, those entered moved onto their edges (:func:`enter_edges`)."""
         f = fleet
         which = list(map(f.ids.__getitem__, rows))
         lanes = list(map(self._get_lane_id, which))
@@ -140,14 +155,7 @@ class PythonCalls:
                                                                   tracks.edge_length[edge])))
             else:
                 stale.append((i, r, lane, x))
-        if not on:
-            return [], stale
-        rows_on, r1_on, edge_on, pos_on, length_on = zip(*on)
-        at, r0, entry = self._kernels.enter_edges(
-            np.array(rows_on, np.int64), np.array(r1_on, np.int64), np.array(edge_on, np.int64),
-            np.array(pos_on), np.array(length_on), f.odo, f.corridors, f.route_index, f.edge,
-            f.entry_odo, f.end_odo, f.polling)
-        return [(rows_on[j], int(r0[j]), r1_on[j], float(entry[j])) for j in at.tolist()], stale
+        return enter_edges(f, on), stale
 
     def send(self, kind: str, ids: list, rows: np.ndarray, values: np.ndarray,
              sent: np.ndarray) -> None:
