@@ -67,10 +67,11 @@ TARGET_ARRAY_BYTES = 2048
 #: the controller's stage methods the profile times, grouped as printed (µs per vehicle)
 STAGES = {
     # since the eighth round getRouteIndex, getLaneID and getLanePosition of the vehicles
-    # past their edge's end are read in the same pass as the speeds (sumo_speeds)
-    "SUMO's getters (getSpeed, odometers, getRouteIndex)": ("sumo_speeds",),
+    # past their edge's end are read in the same pass as the speeds (sumo_speeds), and
+    # since the ninth those that moved on enter their next edge in it too
+    "SUMO's getters (getSpeed, odometers, onto the next edge)": ("sumo_speeds",),
     "arrivals and departures": ("arrivals", "departures"),
-    "edge tracking (onto the next edge)": ("track_edges",),
+    "edge tracking (corridor events, routes replaced)": ("track_edges",),
     # compiled loops (simulation/step_kernels.py): the paper's sync, pedal, step and
     # command; the physical mode's energy booking and speed factors (book_energy before the
     # eighth round: the factors then came under commands)

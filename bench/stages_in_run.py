@@ -11,8 +11,11 @@ way (every other step does both, untimed, and checks that):
                against one call of the extension ``_fleet_rows`` (now)
     drop       the arrivals' rows leave the fleet: the lists' deletions and one compiled loop
                for the blocks (``step_kernels.compact_rows``; before: ``Fleet.drop``
-               without the extension), against one call of the extension (now), the
-               column views rebuilt either way
+               without the extension), against one call of the extension (now), with
+               the column views made by each way's rule (below)
+    views      the fleet's column views after its size changed: made anew, 30-odd numpy
+               calls (before: ``Fleet._views`` with an empty cache), against those kept
+               for that size (now; the cache filled by the steps before, as in a run)
     first look stage 2 and stage 3 up to the corridors' events (each vehicle's speed and
                odometer, the next edge of those past their edge's end, and those that
                moved on entered onto it): getSpeed from the C++ loop, then three compiled
@@ -51,6 +54,7 @@ def main(argv=None) -> int:
     ap.add_argument("--size", type=int, default=1000, choices=sorted(co.SIZES))
     ap.add_argument("--preset", default="physical", choices=co.PRESETS)
     ap.add_argument("--steps", type=int, default=240)
+    ap.add_argument("--settle", type=int, default=100, help="steps before the timed ones")
     a = ap.parse_args(argv)
     from sumo_mobility import simulation
     from sumo_mobility.simulation import controller as controller_mod
@@ -61,10 +65,11 @@ def main(argv=None) -> int:
     session = simulation.Session(co._scenario(cfg, a.preset, cfg / "state.xml.gz", 3000), None,
                                  write=False)
     pc = time.perf_counter
-    times: dict = {f"{what} {way}": [] for what in ("rows", "drop", "first look")
+    times: dict = {f"{what} {way}": [] for what in ("rows", "drop", "views", "first look")
                    for way in ("before", "now")}
     way = ["now"]
     real_rows_of, real_drop = fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop
+    real_views = fleet_mod.Fleet._views
     real_speeds = controller_mod.Controller.sumo_speeds
     before = {}  # the first look's calls before, made once the run has its calls
 
@@ -142,13 +147,25 @@ def main(argv=None) -> int:
         times[f"drop {way[0]}"].append(pc() - t0)
         python_way(self, False)
 
+    def views(self):
+        if way[0] == "check":
+            return real_views(self)
+        kept = self._view_cache
+        if way[0] == "before":  # made anew: an empty cache for this call, the kept one back
+            self.__dict__["_view_cache"] = {}
+        t0 = pc()
+        real_views(self)
+        times[f"views {way[0]}"].append(pc() - t0)
+        self.__dict__["_view_cache"] = kept
+
     session.start()
     session.adopt_running()
     if session.ctl.fleet.kind != "compiled":
         raise SystemExit("rows and drop need the extension _fleet_rows: build it")
-    for _ in range(4):  # settle (and load the compiled loops)
+    for _ in range(a.settle):  # settle (the compiled loops loaded, the views' cache filled)
         session.step()
     fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop = rows_of, drop
+    fleet_mod.Fleet._views = views
     controller_mod.Controller.sumo_speeds = sumo_speeds
     try:
         for k in range(a.steps):  # before, check, now, check, …
@@ -156,12 +173,13 @@ def main(argv=None) -> int:
             session.step()
     finally:
         fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop = real_rows_of, real_drop
+        fleet_mod.Fleet._views = real_views
         controller_mod.Controller.sumo_speeds = real_speeds
         session.close()
     print(f"{a.size} vehicles, {a.preset}, {a.steps} steps (a quarter each way, timed; half "
           f"checked); just after SUMO's step, "
           f"median µs per step [min–max]:")
-    for what in ("rows", "drop", "first look"):
+    for what in ("rows", "drop", "views", "first look"):
         b, n = times[f"{what} before"], times[f"{what} now"]
         print(f"  {what:10s} before {statistics.median(b) * 1e6:7.1f} [{min(b) * 1e6:.1f}–"
               f"{max(b) * 1e6:.1f}] ({len(b)} steps), now {statistics.median(n) * 1e6:7.1f} "
