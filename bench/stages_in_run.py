@@ -13,6 +13,9 @@ way (every other step does both, untimed, and checks that):
                for the blocks (``step_kernels.compact_rows``; before: ``Fleet.drop``
                without the extension), against one call of the extension (now), with
                the column views made by each way's rule (below)
+    departing  a departure's seven getters (type, route, route index, lane position,
+               speed, lane, speed factor), per departing vehicle: SWIG's bindings from
+               Python (before: ``PythonCalls.departing``), against the C++ loop (now)
     views      the fleet's column views after its size changed: made anew, 30-odd numpy
                calls (before: ``Fleet._views`` with an empty cache), against those kept
                for that size (now; the cache filled by the steps before, as in a run)
@@ -26,7 +29,7 @@ way (every other step does both, untimed, and checks that):
                the C++ loop (``CompiledCalls.sense``, ``Controller.sumo_speeds`` now)
 
 Each is timed just after SUMO's step, where the controller meets it.  Prints the median
-over the steps of each way [µs per step] and their ratio.
+over the steps of each way [µs per step; departing: per departing vehicle] and their ratio.
 
 Needs the grids that ``controller_overhead.py --state-dir DIR`` saves.
 
@@ -65,7 +68,8 @@ def main(argv=None) -> int:
     session = simulation.Session(co._scenario(cfg, a.preset, cfg / "state.xml.gz", 3000), None,
                                  write=False)
     pc = time.perf_counter
-    times: dict = {f"{what} {way}": [] for what in ("rows", "drop", "views", "first look")
+    times: dict = {f"{what} {way}": [] for what in ("rows", "drop", "views", "departing",
+                                                    "first look")
                    for way in ("before", "now")}
     way = ["now"]
     real_rows_of, real_drop = fleet_mod.Fleet.rows_of, fleet_mod.Fleet.drop
@@ -158,8 +162,27 @@ def main(argv=None) -> int:
         times[f"views {way[0]}"].append(pc() - t0)
         self.__dict__["_view_cache"] = kept
 
+    class Departing:  # the run's calls, a departure's getters timed each way
+        def __init__(self, compiled, python):
+            self.compiled, self.python = compiled, python
+
+        def __getattr__(self, name):
+            return getattr(self.compiled, name)
+
+        def departing(self, ids):
+            if way[0] == "check":
+                got = self.compiled.departing(ids)
+                if got != self.python.departing(ids):
+                    raise SystemExit(f"the two ways get different departures {list(ids)}")
+                return got
+            t0 = pc()
+            got = (self.python if way[0] == "before" else self.compiled).departing(ids)
+            times[f"departing {way[0]}"].append((pc() - t0) / len(ids))
+            return got
+
     session.start()
     session.adopt_running()
+    session.ctl.calls = Departing(session.ctl.calls, sumo_calls.PythonCalls(session.lib))
     if session.ctl.fleet.kind != "compiled":
         raise SystemExit("rows and drop need the extension _fleet_rows: build it")
     for _ in range(a.settle):  # settle (the compiled loops loaded, the views' cache filled)
@@ -179,7 +202,7 @@ def main(argv=None) -> int:
     print(f"{a.size} vehicles, {a.preset}, {a.steps} steps (a quarter each way, timed; half "
           f"checked); just after SUMO's step, "
           f"median µs per step [min–max]:")
-    for what in ("rows", "drop", "views", "first look"):
+    for what in ("rows", "drop", "views", "departing", "first look"):
         b, n = times[f"{what} before"], times[f"{what} now"]
         print(f"  {what:10s} before {statistics.median(b) * 1e6:7.1f} [{min(b) * 1e6:.1f}–"
               f"{max(b) * 1e6:.1f}] ({len(b)} steps), now {statistics.median(n) * 1e6:7.1f} "

@@ -155,7 +155,7 @@ def test_a_command_reaches_the_vehicles_its_rows_name(running):
         libsumo.vehicle.setSpeedFactor(ids[i], before[ids[i]])
 
 
-@pytest.mark.parametrize("call", ["get_speeds", "sense", "send"])
+@pytest.mark.parametrize("call", ["get_speeds", "sense", "send", "departing"])
 def test_an_unknown_vehicle_is_sumos_error_not_a_crash(running, call):
     compiled = _compiled_or_skip()
     ids = ["no_such_vehicle"]
@@ -169,6 +169,8 @@ def test_an_unknown_vehicle_is_sumos_error_not_a_crash(running, call):
                 polling=np.zeros(1, bool), corridors=np.zeros(1, bool),
                 route_index=np.zeros(1, np.int64), edge=np.zeros(1, np.int64),
                 entry_odo=one.copy()), 1.0, False, sc.Tracks({}, {}, {}, []))
+        elif call == "departing":
+            compiled.departing(ids)
         else:
             compiled.send("speed", ids, np.zeros(1, np.int64), np.ones(1), np.zeros(1))
 
@@ -221,6 +223,19 @@ def test_sense_refuses_lookups_of_the_wrong_kind(running, tracks, error, match):
         compiled._m.sense(ids, tuple(getattr(table, c) for c in (
             "v_prev", "odo", "end_odo", "polling", "corridors", "route_index", "edge",
             "entry_odo")), 1.0, False, tracks, *np.empty((3, len(ids))))
+
+
+def test_both_ways_give_a_departures_getters_as_libsumo(running):
+    """A departure's getters, from the C++ loop and from Python, are libsumo's own values,
+    of libsumo's types (a route is a tuple of str)."""
+    compiled, python = _compiled_or_skip(), sc.PythonCalls(libsumo)
+    V = libsumo.vehicle
+    ids = list(V.getIDList())
+    got = compiled.departing(ids)
+    assert len(got) == len(ids) > 0
+    assert got == python.departing(ids) == [
+        tuple(getattr(V, name)(v) for name in sc.DEPARTING) for v in ids]
+    assert all(isinstance(g[1], tuple) and isinstance(g[2], int) for g in got)
 
 
 def test_the_environment_variable_chooses_and_a_bad_value_says_so(monkeypatch):

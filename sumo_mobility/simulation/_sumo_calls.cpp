@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <exception>
 #include <string>
+#include <vector>
 
 #if !defined(_GLIBCXX_USE_CXX11_ABI) || !_GLIBCXX_USE_CXX11_ABI
 #error "libsumo's functions take the C++11 std::string: build with -D_GLIBCXX_USE_CXX11_ABI=1"
@@ -32,7 +33,10 @@
 
 namespace {
 
-// libsumo's functions, as bind() was given them (libsumo::Vehicle's static members)
+using Strings = std::vector<std::string>;
+
+// libsumo's functions, as bind() was given them (libsumo::Vehicle's static members), in
+// bind()'s order
 struct Functions {
     double (*getSpeed)(const std::string&);
     int (*getRouteIndex)(const std::string&);
@@ -40,7 +44,11 @@ struct Functions {
     double (*getLanePosition)(const std::string&);
     void (*setSpeed)(const std::string&, double);
     void (*setSpeedFactor)(const std::string&, double);
+    std::string (*getTypeID)(const std::string&);
+    Strings (*getRoute)(const std::string&);
+    double (*getSpeedFactor)(const std::string&);
 };
+constexpr int N_FUNCTIONS = 9;
 Functions sumo{};
 bool bound = false;
 
@@ -445,29 +453,108 @@ bool address(PyObject* obj, const char* name, F& out) {
     return true;
 }
 
-// bind(getSpeed, getRouteIndex, getLaneID, getLanePosition, setSpeed, setSpeedFactor): the
-// addresses of libsumo::Vehicle's functions in the libsumo loaded
+// bind(getSpeed, getRouteIndex, getLaneID, getLanePosition, setSpeed, setSpeedFactor,
+//      getTypeID, getRoute, getSpeedFactor): the addresses of libsumo::Vehicle's functions
+// in the libsumo loaded
 PyObject* bind(PyObject*, PyObject* args) {
-    PyObject* a[6];
-    if (!PyArg_ParseTuple(args, "OOOOOO", &a[0], &a[1], &a[2], &a[3], &a[4], &a[5]))
+    if (!PyTuple_Check(args) || PyTuple_GET_SIZE(args) != N_FUNCTIONS) {
+        PyErr_Format(PyExc_TypeError, "bind: %d addresses", N_FUNCTIONS);
         return nullptr;
+    }
+    PyObject* const* a = &PyTuple_GET_ITEM(args, 0);
     Functions f{};
     if (!address(a[0], "getSpeed", f.getSpeed) ||
         !address(a[1], "getRouteIndex", f.getRouteIndex) ||
         !address(a[2], "getLaneID", f.getLaneID) ||
         !address(a[3], "getLanePosition", f.getLanePosition) ||
         !address(a[4], "setSpeed", f.setSpeed) ||
-        !address(a[5], "setSpeedFactor", f.setSpeedFactor))
+        !address(a[5], "setSpeedFactor", f.setSpeedFactor) ||
+        !address(a[6], "getTypeID", f.getTypeID) || !address(a[7], "getRoute", f.getRoute) ||
+        !address(a[8], "getSpeedFactor", f.getSpeedFactor))
         return nullptr;
     sumo = f;
     bound = true;
     Py_RETURN_NONE;
 }
 
+PyObject* str_of(const std::string& s) {
+    return PyUnicode_FromStringAndSize(s.data(), static_cast<Py_ssize_t>(s.size()));
+}
+
+// a tuple of str, as SWIG's bindings return a std::vector<std::string>
+PyObject* tuple_of(const Strings& v) {
+    PyObject* t = PyTuple_New(static_cast<Py_ssize_t>(v.size()));
+    if (t == nullptr) return nullptr;
+    for (size_t k = 0; k < v.size(); ++k) {
+        PyObject* s = str_of(v[k]);
+        if (s == nullptr) {
+            Py_DECREF(t);
+            return nullptr;
+        }
+        PyTuple_SET_ITEM(t, static_cast<Py_ssize_t>(k), s);
+    }
+    return t;
+}
+
+// departing(ids) -> a list of (getTypeID, getRoute, getRouteIndex, getLanePosition,
+// getSpeed, getLaneID, getSpeedFactor) for each id: a departure's getters
+PyObject* departing(PyObject*, PyObject* args) {
+    PyObject* ids_obj;
+    if (!check_bound() || !PyArg_ParseTuple(args, "O", &ids_obj)) return nullptr;
+    PyObject* ids = PySequence_Fast(ids_obj, "ids: a sequence of str");
+    if (ids == nullptr) return nullptr;
+    const Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    PyObject* out = PyList_New(n);
+    if (out == nullptr) {
+        Py_DECREF(ids);
+        return nullptr;
+    }
+    std::string id;
+    bool ok = true;
+    try {
+        for (Py_ssize_t i = 0; ok && i < n; ++i) {
+            Py_ssize_t len;
+            const char* c = PyUnicode_AsUTF8AndSize(PySequence_Fast_GET_ITEM(ids, i), &len);
+            if (c == nullptr) {
+                ok = false;
+                break;
+            }
+            id.assign(c, static_cast<size_t>(len));
+            const std::string type = sumo.getTypeID(id);
+            const Strings route = sumo.getRoute(id);
+            const int ri = sumo.getRouteIndex(id);
+            const double pos = sumo.getLanePosition(id);
+            const double speed = sumo.getSpeed(id);
+            const std::string lane = sumo.getLaneID(id);
+            const double factor = sumo.getSpeedFactor(id);
+            PyObject* edges = tuple_of(route);
+            PyObject* row = edges == nullptr ? nullptr : Py_BuildValue(
+                "(s#Nidds#d)", type.data(), static_cast<Py_ssize_t>(type.size()), edges, ri,
+                pos, speed, lane.data(), static_cast<Py_ssize_t>(lane.size()), factor);
+            ok = row != nullptr;
+            if (ok) PyList_SET_ITEM(out, i, row);
+        }
+    } catch (const std::exception& e) {
+        Py_DECREF(ids);
+        Py_DECREF(out);
+        return fail(e);
+    }
+    if (!ok) {
+        Py_DECREF(ids);
+        Py_DECREF(out);
+        return nullptr;
+    }
+    Py_DECREF(ids);
+    return out;
+}
+
 PyMethodDef methods[] = {
     {"bind", bind, METH_VARARGS,
-     "bind(getSpeed, getRouteIndex, getLaneID, getLanePosition, setSpeed, setSpeedFactor): "
-     "the addresses of libsumo::Vehicle's functions"},
+     "bind(getSpeed, getRouteIndex, getLaneID, getLanePosition, setSpeed, setSpeedFactor, "
+     "getTypeID, getRoute, getSpeedFactor): the addresses of libsumo::Vehicle's functions"},
+    {"departing", departing, METH_VARARGS,
+     "departing(ids) -> [(typeID, route, routeIndex, lanePosition, speed, laneID, "
+     "speedFactor) of each id]"},
     {"get_speeds", get_speeds, METH_VARARGS,
      "get_speeds(ids, out): out[i] = vehicle.getSpeed(ids[i])"},
     {"sense", sense, METH_VARARGS,

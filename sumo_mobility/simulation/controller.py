@@ -140,10 +140,7 @@ class Controller:
         # the fleet finds and drops its arrivals' rows in C++ where the calls are made
         # from there (one choice, ENV_VAR, for all of the step's compiled parts but numba's)
         self.fleet = Fleet(native=None if self.calls.kind == "compiled" else False)
-        # those of each departure, bound once
-        self._departing = tuple(sumo_call(lib, "vehicle", name) for name in (
-            "getTypeID", "getRoute", "getRouteIndex", "getLanePosition", "getSpeed",
-            "getLaneID", "getSpeedFactor"))
+        self._get_route = sumo_call(lib, "vehicle", "getRoute")  # a route SUMO replaced
         self._set_speed_mode = sumo_call(lib, "vehicle", "setSpeedMode")
         self._route_rows: dict[tuple, tuple] = {}  # a route's edges → their indices
         self._every_row = np.arange(0)  # a range, sliced for "all rows" as an index
@@ -323,26 +320,21 @@ class Controller:
         # each vehicle's values as a row, then each column a sequence (the fleet makes each
         # of its blocks' new rows in one conversion: a departure step makes few numpy calls)
         cols = dict(zip(DEPARTURE_COLUMNS, zip(*map(self._depart_one, ids,
+                                                    self.calls.departing(ids),
                                                     repeat(t_state, n)))))
         none, zero = [np.nan] * n, [0.0] * n
         self.fleet.append(list(ids), v_sent=none, odo=zero, polling=[False] * n, ft=zero,
                           sf_sent=none, sf_edge=[-1] * n, **cols)
 
-    def _depart_one(self, vid: str, t_state: float) -> tuple:
+    def _depart_one(self, vid: str, got: tuple, t_state: float) -> tuple:
         """A departed vehicle's values of :data:`DEPARTURE_COLUMNS` (its model state: at
-        rest, or the chain's steady state where it enters moving)."""
-        net = self.net
-        type_id, get_route, route_index, lane_position, get_speed, lane_id, speed_factor = \
-            self._departing
-        vtype = type_id(vid)
+        rest, or the chain's steady state where it enters moving), from its getters'
+        values ``got`` (``sumo_calls.DEPARTING``)."""
+        vtype, route, ri, pos, speed, lane, factor = got
         mode, model, pedal, vmax, vclass = self.vehicle_type(vtype)
-        route = get_route(vid)
         ridx = self._route_edges(vid, route)
-        ri = route_index(vid)
-        pos = lane_position(vid)
-        speed = get_speed(vid)
         self.types[vid] = vtype
-        lane_len = net.lane_length.get(lane_id(vid), self._edge_length[ridx[ri]])
+        lane_len = self.net.lane_length.get(lane, self._edge_length[ridx[ri]])
         self.driven_by[MODE_NAMES[mode]] += 1
         self.running_by_mode[mode] += 1
         z = [0.0] * N_STATES  # the model's state (mobility.STATES): at rest, at SUMO's speed
@@ -360,7 +352,7 @@ class Controller:
             self._set_speed_mode(vid, SPEED_MODE)
         sampled = self.logger is not None and self.logger.wants_series(vid)
         return (z, mode, model, pedal if mode == PAPER else np.nan, pedal, speed, -pos,
-                lane_len - pos, vmax, speed_factor(vid), ri, ridx[ri], sampled, bool(mine))
+                lane_len - pos, vmax, factor, ri, ridx[ri], sampled, bool(mine))
 
     def _route_edges(self, vid: str, route: tuple) -> tuple:
         """The edge indices of a route (SUMO's edge ids), shared by the vehicles that
@@ -496,7 +488,7 @@ class Controller:
         corridor under way stays under way if the new route goes on along it; else it is
         cut short (counted as cut by an arrival: the corridor was left before its end)."""
         f = self.fleet
-        route = self._departing[1](vid)
+        route = self._get_route(vid)
         ridx = self._route_edges(vid, route)
         r_old = int(f.route_index[i])
         # a replaced route keeps the edges driven (changeTarget) or starts at the current

@@ -2,8 +2,10 @@
 
 Every step the controller asks SUMO each running vehicle's speed, the route index of the few
 past their edge's end and the lane and position of those that moved onto a next edge, and
-sends the commands that changed.  From Python each call pays libsumo's SWIG wrapper as well
-as SUMO's own work: a third of the issue's call floor at 1,000 vehicles
+sends the commands that changed; each departing vehicle it asks seven things (its type,
+route, route index, lane, position, speed and speed factor).  From Python each call pays
+libsumo's SWIG wrapper as well as SUMO's own work: a third of the issue's call floor at 1,000
+vehicles
 (``bench/controller_overhead.py`` measures the floor both ways).  The extension
 ``_sumo_calls`` (``_sumo_calls.cpp``, built when the package is installed where a C++
 compiler is) makes the same calls, with the same arguments, from a C++ loop straight into
@@ -54,6 +56,11 @@ def sumo_call(lib, domain: str, name: str):
 def _drain(calls) -> None:
     """Make every call of an iterator of calls (``map``), at C speed."""
     deque(calls, maxlen=0)
+
+
+#: a departing vehicle's getters, in the order of :meth:`PythonCalls.departing`'s tuples
+DEPARTING = ("getTypeID", "getRoute", "getRouteIndex", "getLanePosition", "getSpeed",
+             "getLaneID", "getSpeedFactor")
 
 
 class Tracks(NamedTuple):
@@ -110,6 +117,7 @@ class PythonCalls:
         self._get_lane_position = sumo_call(lib, "vehicle", "getLanePosition")
         self._set = {"speed": sumo_call(lib, "vehicle", "setSpeed"),
                      "speed_factor": sumo_call(lib, "vehicle", "setSpeedFactor")}
+        self._departing = tuple(sumo_call(lib, "vehicle", name) for name in DEPARTING)
         # here, not at the top: numba's import takes most of a second (step_kernels)
         from . import step_kernels
         self._kernels = step_kernels
@@ -117,6 +125,10 @@ class PythonCalls:
     def get_speeds(self, ids: list) -> np.ndarray:
         """Each vehicle's speed [m/s], in the order of ``ids``."""
         return np.fromiter(map(self._get_speed, ids), float, len(ids))
+
+    def departing(self, ids) -> list:
+        """A departure's getters (:data:`DEPARTING`) of each vehicle of ``ids``."""
+        return [tuple(get(vid) for get in self._departing) for vid in ids]
 
     def sense(self, fleet, dt: float, ballistic: bool, tracks: Tracks) -> Sensed:
         """Stage 2 and stage 3 up to the corridors' events: each vehicle's speed
@@ -176,6 +188,12 @@ class CompiledCalls:
         self._m, self._error = module, lib.TraCIException
         self._send = {"speed": module.send_speeds, "speed_factor": module.send_speed_factors}
 
+    def departing(self, ids) -> list:
+        try:
+            return self._m.departing(ids)
+        except RuntimeError as exc:
+            raise self._error(str(exc)) from None
+
     def get_speeds(self, ids: list) -> np.ndarray:
         out = np.empty(len(ids))
         try:
@@ -210,7 +228,8 @@ _STRING_ARG = "ERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE"
 SYMBOLS = {name: f"_ZN7libsumo7Vehicle{len(name)}{name}{_STRING_ARG}{extra}"
            for name, extra in (("getSpeed", ""), ("getRouteIndex", ""), ("getLaneID", ""),
                                ("getLanePosition", ""), ("setSpeed", "d"),
-                               ("setSpeedFactor", "d"))}
+                               ("setSpeedFactor", "d"), ("getTypeID", ""), ("getRoute", ""),
+                               ("getSpeedFactor", ""))}
 
 
 def compiled_module(lib) -> tuple:
