@@ -461,7 +461,8 @@ PyObject* bind(PyObject*, PyObject* args) {
         PyErr_Format(PyExc_TypeError, "bind: %d addresses", N_FUNCTIONS);
         return nullptr;
     }
-    PyObject* const* a = &PyTuple_GET_ITEM(args, 0);
+    PyObject* a[N_FUNCTIONS];
+    for (int k = 0; k < N_FUNCTIONS; ++k) a[k] = PyTuple_GET_ITEM(args, k);
     Functions f{};
     if (!address(a[0], "getSpeed", f.getSpeed) ||
         !address(a[1], "getRouteIndex", f.getRouteIndex) ||
