@@ -59,6 +59,7 @@ def run(s: Scenario, out_dir=None, *, progress: bool = False, write: bool = True
             written = {p.name for p in work.iterdir()}
             _write_json(work / OWN_FILE, {"scenario": s.name, "finished": time.time(),
                                           "files": sorted(written)})
+            name_final_folder(work, final)
             _swap_in(work, final, stale=ours - written)
         except OSError as exc:  # a full or read-only disk while the run wrote
             _record_failure(final, s, exc)
@@ -129,6 +130,48 @@ def min_free_bytes() -> int:
     except ValueError:
         raise SimulationError(f"SUMO_MOBILITY_MIN_FREE_BYTES={raw!r} is not a whole number of "
                               f"bytes; unset it or give one, e.g. 1000000") from None
+
+
+#: SUMO's XML outputs name the options that made them in a comment at their top; it ends
+#: within this many bytes (the configuration of a large scenario fills a few kB)
+HEADER_BYTES = 256 * 1024
+#: a log up to this size is rewritten with the final folder's name; a larger one is left
+LOG_REWRITE_BYTES = 8 * 1024 * 1024
+
+
+def name_final_folder(work: Path, final: Path) -> None:
+    """SUMO wrote the work folder's path into its outputs' headers (the options' comment of
+    each XML output) and its log: name the final folder there instead, so that a run's files
+    say where they are.  The XML files are patched in place, byte for byte the same length
+    (each line of the comment padded with spaces at its end): a large output is not
+    rewritten."""
+    old, new = str(work).encode(), str(final).encode()
+    for path in work.rglob("*"):
+        if path.suffix == ".xml" and path.is_file():
+            _patch_xml_header(path, old, new)
+        elif path.name.endswith("log.txt") and path.is_file() \
+                and path.stat().st_size <= LOG_REWRITE_BYTES:
+            text = path.read_bytes()
+            if old in text:
+                tmp = path.with_name(path.name + ".part")
+                tmp.write_bytes(text.replace(old, new))
+                os.replace(tmp, path)
+
+
+def _patch_xml_header(path: Path, old: bytes, new: bytes) -> None:
+    """Each line of the first comment of XML file ``path`` naming ``old`` names ``new``
+    instead, padded with spaces at its end to its length (``new`` is the shorter)."""
+    with open(path, "r+b") as f:
+        head = f.read(HEADER_BYTES)
+        start, end = head.find(b"<!--"), head.find(b"-->")
+        if start < 0 or end < start or old not in head[start:end]:
+            return
+        lines = head[start:end].split(b"\n")
+        renamed = [line.replace(old, new) for line in lines]
+        if any(len(b) > len(a) for a, b in zip(lines, renamed)):
+            return  # a longer name can't be patched in place: the header is left as it is
+        f.seek(start)
+        f.write(b"\n".join(b + b" " * (len(a) - len(b)) for a, b in zip(lines, renamed)))
 
 
 def _previous(final: Path) -> Path:
