@@ -49,7 +49,7 @@ from . import corridors as corr
 from .errors import SimulationError
 from .fleet import PAPER, PHYSICAL, SUMO, Fleet
 from .net_arrays import NetArrays
-from .sumo_calls import Sensed, Tracks, enter_edges, sumo_call, vehicle_calls
+from .sumo_calls import Sensed, Tracks, edge_at, enter_edges, sumo_call, vehicle_calls
 
 #: speedMode bits: 0 safe speed, 2 maximum deceleration, 3 right of way, 4 brake for red
 #: lights; speed limits are kept (bit 6 off).  SUMO's safe speed also bounds each step's
@@ -459,11 +459,6 @@ class Controller:
         for i, r0, r1, entry in entered:
             self._corridor_events(i, f.ids[i], r0, r1, t0, odo0[i], entry, f.odo[i])
 
-    def _edges_at(self, ids: list, r: list) -> list:
-        """The edge index of each vehicle's route at route index ``r`` (-1 past its end)."""
-        routes = self.routes
-        return [routes[v][k] if k < len(routes[v]) else -1 for v, k in zip(ids, r)]
-
     def _follow_replaced_routes(self, stale: list) -> list:
         """Vehicles that moved on to a route index whose edge, on the route known, isn't
         their lane's (``stale``: row, route index, lane, position): SUMO replaced their
@@ -476,7 +471,7 @@ class Controller:
         ids = [f.ids[i] for i in rows]
         for i, vid, r in zip(rows, ids, r1):
             self._take_new_route(i, vid, r)
-        edge = self._edges_at(ids, r1)
+        edge = [edge_at(self.routes[v], r) for v, r in zip(ids, r1)]
         lane_length = self.net.lane_length
         return enter_edges(f, [(i, r, e, x, lane_length.get(lane, self._edge_length[e]))
                                for i, r, e, lane, x in zip(rows, r1, edge, lanes, pos)

@@ -60,7 +60,8 @@ COLUMNS = {
 _BLOCKS = {dt: [k for k, (d, shape) in COLUMNS.items() if d is dt and shape == ()]
            for dt in (np.float64, np.int64, np.bool_)}
 _INITIAL_CAPACITY = 64
-#: the most fleet sizes whose column views are kept (about 4 KB of view objects each)
+#: the most fleet sizes whose column views are kept (2.8 KB of view objects each,
+#: tracemalloc over 100 sizes)
 _VIEW_CACHE_SIZES = 128
 
 
@@ -186,14 +187,14 @@ class Fleet:
         self.drop(np.flatnonzero(~np.asarray(mask, bool)))
 
     def drop(self, gone) -> None:
-        """Drop rows ``gone`` (sorted, distinct; a list or an array); the others keep their
-        order."""
+        """Drop rows ``gone`` (sorted, distinct; a list, as ``rows_of`` gives, or an array);
+        the others keep their order."""
         if not len(gone):
             return
         n, blocks = self._n, self._blocks
         if self._native is not None:
             self._native.drop(self.ids, self._serials, self._serial_of,
-                              gone.tolist() if isinstance(gone, np.ndarray) else list(gone), n,
+                              gone.tolist() if isinstance(gone, np.ndarray) else gone, n,
                               blocks["z"], self._column_blocks)
         else:
             self._drop_in_python(np.asarray(gone, np.int64), n)

@@ -89,6 +89,12 @@ class Sensed(NamedTuple):
     stale: list
 
 
+def edge_at(route: tuple, r: int) -> int:
+    """The edge index at route index ``r`` of a route's edge indices (-1 past its end: SUMO
+    replaced the route); ``_sumo_calls.cpp``'s ``Tracks::edge_at`` is its twin."""
+    return route[r] if r < len(route) else -1
+
+
 def enter_edges(fleet, on: list) -> list:
     """Vehicles that moved on enter their next edges (``on``: row, route index, edge index,
     lane position [m], lane length [m] of each; ``step_kernels.enter_edges``); returns the
@@ -160,8 +166,7 @@ class PythonCalls:
         pos = list(map(self._get_lane_position, which))
         on, stale = [], []  # each onto its route's next edge, or SUMO replaced the route
         for i, vid, r, lane, x in zip(rows, which, r1, lanes, pos):
-            route = tracks.routes[vid]
-            edge = route[r] if r < len(route) else -1
+            edge = edge_at(tracks.routes[vid], r)
             if tracks.lane_edge.get(lane, -2) == edge:
                 on.append((i, r, edge, x, tracks.lane_length.get(lane,
                                                                   tracks.edge_length[edge])))
