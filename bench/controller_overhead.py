@@ -26,13 +26,19 @@ command's cost times the commands the controller sends per vehicle-step.  The od
 give the per-stage profile (perf_counter around each of the controller's stage methods) and
 (a) is timed on the same odd steps.
 
-The repeats are interleaved (a, b paper, b physical, c paper, c physical, the order rotating
-from one repeat to the next) so that drifts in the machine's load hit all modes; every figure
-is the median of the repeats, printed with its spread (min–max) and the load average.  Across
-processes the figures swing with the machine's load, so a target's measured value is the
-worst of its estimates (the median of the paired ratios, the ratio of the medians, and plain's
-step plus the added time measured inside the run; for the floor, paired and in-run), and a
-target that value misses is reported missed, however small the miss.
+Each repeat runs (a), the two (b) and, with ``--compare``, the other checkout's two (b) in
+lockstep: fresh processes alive at once, each loaded and settled, that take turns round by
+round (a round is two steps: the timed one and the next), the order rotating, so that the
+machine's swings, which last from a fraction of a second to minutes, hit every mode alike and
+the paired ratios are paired within a third of a second or so at 1,000 vehicles.  The
+processes that wait block on a pipe and use no CPU.  The TraCI children (c) run after each
+lockstep, one at a time.  Every figure is the median of the repeats, printed with its spread
+(min–max) and the load average.  A target's measured value is the worst of its estimates (the
+median of the paired ratios, the ratio of the medians, and plain's step plus the added time
+measured inside the run; for the floor, paired and in-run), and a target that value misses is
+reported missed, however small the miss.  The paired estimates carry what the controller does
+to SUMO's own step besides its own time (caches, and in the paper preset a different traffic:
+the model, not SUMO, drives).
 """
 
 from __future__ import annotations
@@ -43,6 +49,7 @@ import inspect
 import json
 import os
 import resource
+import select
 import statistics
 import subprocess
 import sys
@@ -64,6 +71,8 @@ PRESETS = ("paper", "physical")
 TARGET_RATIO = {1000: 1.15, 5000: 1.10, 20000: 1.15}
 TARGET_FLOOR_X = 1.5
 TARGET_ARRAY_BYTES = 2048
+#: the longest a lockstep child may take to load, settle or run one round [s]
+LOCKSTEP_TIMEOUT_S = 900
 #: the controller's stage methods the profile times, grouped as printed (µs per vehicle)
 STAGES = {
     # since the eighth round getRouteIndex, getLaneID and getLanePosition of the vehicles
@@ -121,12 +130,33 @@ def child_warm(size: int, cfg_dir: Path) -> dict:
     return {"running": n}
 
 
-def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
+class Gate:
+    """A child's side of the lockstep: it says it is ready, then runs each round of two steps
+    when the parent says go, and says when it is done (one byte each way on two pipes).
+    Without pipes (a child run alone) every call returns at once."""
+
+    def __init__(self, fds: str | None = None):
+        self.go, self.done_fd = (int(x) for x in fds.split(",")) if fds else (None, None)
+
+    def ready(self) -> None:
+        self.done()
+
+    def wait(self) -> None:
+        if self.go is not None and os.read(self.go, 1) != b"g":
+            raise SystemExit("the parent closed the lockstep's pipe")
+
+    def done(self) -> None:
+        if self.done_fd is not None:
+            os.write(self.done_fd, b"d")
+
+
+def child(mode: str, preset: str, size: int, cfg_dir: Path, gate: Gate | None = None) -> dict:
     import numpy as np
 
     from sumo_mobility import simulation
     from sumo_mobility.simulation import controller as ctl_mod
     _, _, _, _, settle, k, _ = SIZES[size]
+    gate = gate or Gate()
     s = _scenario(cfg_dir, preset, cfg_dir / "state.xml.gz", 3000)
     pc = time.perf_counter
     session = simulation.Session(s, None, write=False)
@@ -136,14 +166,19 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
         lib.start(session.cmd)
         for _ in range(settle):
             lib.simulationStep()
+        gate.ready()
         wall = running = 0.0
         for i in range(k):
+            if i % 2 == 0:
+                gate.wait()
             t0 = pc()
             lib.simulationStep()
             dt = pc() - t0
             if i % 2 == 0:  # the steps ours is timed on
                 wall += dt
                 running += lib.vehicle.getIDCount()
+            else:
+                gate.done()
         lib.close()
         session.close()
         timed = (k + 1) // 2
@@ -238,10 +273,12 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
 
     for _ in range(settle):
         session.step()
+    gate.ready()
     wall = running = sent = 0.0
     for i in range(k):
         f = ctl.fleet
         if i % 2 == 0:  # timed as the controller's step
+            gate.wait()
             n0 = session.stats.commands_sent
             on[0] = True
             session.lib = TimedStep()
@@ -261,6 +298,7 @@ def child(mode: str, preset: str, size: int, cfg_dir: Path) -> dict:
             was = dict(zip(ids0, cmd0.tolist()))
             again = [(v, c) for v, c in zip(ids1, cmd1.tolist())
                      if c == c and not (v in was and was[v] == c)]
+            gate.done()
     timed_steps = (k + 1) // 2
     f = ctl.fleet
     own = f.nbytes() if hasattr(f, "nbytes") else sum(a.nbytes for a in f.cols.values())
@@ -364,16 +402,76 @@ def child_traci(preset: str, size: int, cfg_dir: Path) -> dict:
 
 
 # -- the parent -----------------------------------------------------------------------------
+def _child_env() -> dict:
+    return {k: v for k, v in os.environ.items() if k != "LIBSUMO_AS_TRACI"}
+
+
 def measure(args: list[str], script: Path | str = __file__) -> dict:
-    env = {k: v for k, v in os.environ.items() if k != "LIBSUMO_AS_TRACI"}
     load0 = os.getloadavg()[0]
     out = subprocess.run([sys.executable, str(script), "--child", *args],
-                         capture_output=True, text=True, env=env)
+                         capture_output=True, text=True, env=_child_env())
     if out.returncode != 0:
         raise RuntimeError(f"{' '.join(args)}: {out.stderr[-3000:]}")
     r = json.loads(out.stdout.strip().splitlines()[-1])
     r["load"] = max(load0, os.getloadavg()[0])
     return r
+
+
+class _Lockstep:
+    """Children alive at once that take turns: each round, one after the other (the order
+    rotating), every child runs its two steps while the others wait on their pipes."""
+
+    def __init__(self, jobs: list, tmp: Path):
+        self.children = []
+        for n, (args, package) in enumerate(jobs):
+            go_r, go_w = os.pipe()
+            done_r, done_w = os.pipe()
+            out, err = tmp / f"child{n}.out", tmp / f"child{n}.err"
+            extra = ["--package", str(package)] if package else []
+            with open(out, "w") as fo, open(err, "w") as fe:
+                proc = subprocess.Popen(
+                    [sys.executable, __file__, "--gate", f"{go_r},{done_w}", *extra,
+                     "--child", *args], stdout=fo, stderr=fe, env=_child_env(),
+                    pass_fds=(go_r, done_w))
+            os.close(go_r)
+            os.close(done_w)
+            self.children.append((args, proc, go_w, done_r, out, err))
+
+    def _heard(self, child) -> None:
+        args, proc, _, done_r, _, err = child
+        ready, _, _ = select.select([done_r], [], [], LOCKSTEP_TIMEOUT_S)
+        if not ready or os.read(done_r, 1) != b"d":
+            proc.kill()
+            raise RuntimeError(f"{' '.join(args)}: no word from the child in "
+                               f"{LOCKSTEP_TIMEOUT_S} s (exit {proc.poll()}): "
+                               f"{err.read_text()[-3000:]}")
+
+    def run(self, rounds: int) -> list[dict]:
+        load0 = os.getloadavg()[0]
+        try:
+            for child in self.children:  # each loaded and settled
+                self._heard(child)
+            m = len(self.children)
+            for r in range(rounds):
+                for child in self.children[r % m:] + self.children[:r % m]:
+                    os.write(child[2], b"g")
+                    self._heard(child)
+            results = []
+            for args, proc, _, _, out, err in self.children:
+                if proc.wait(timeout=LOCKSTEP_TIMEOUT_S) != 0:
+                    raise RuntimeError(f"{' '.join(args)}: {err.read_text()[-3000:]}")
+                results.append(json.loads(out.read_text().strip().splitlines()[-1]))
+        finally:
+            for _, proc, go_w, done_r, _, _ in self.children:
+                if proc.poll() is None:
+                    proc.kill()
+                    proc.wait()
+                os.close(go_w)
+                os.close(done_r)
+        load = max(load0, os.getloadavg()[0])
+        for r in results:
+            r["load"] = load
+        return results
 
 
 def med(xs) -> float:
@@ -489,17 +587,21 @@ def main(argv=None) -> int:
                     "here, and reuse them when there (the code compared doesn't change them)")
     ap.add_argument("--raw", type=Path, help="write every child's figures here (JSON)")
     ap.add_argument("--compare", type=Path, help="also time (b) with this other checkout's "
-                    "controller (its own bench's child), interleaved with the rest")
+                    "controller (this bench's child importing it), in the same lockstep")
     ap.add_argument("--child", nargs="+", help=argparse.SUPPRESS)
+    ap.add_argument("--gate", help=argparse.SUPPRESS)  # a lockstep child's pipes
+    ap.add_argument("--package", help=argparse.SUPPRESS)  # the checkout a child imports
     args = ap.parse_args(argv)
     if args.child:
+        if args.package:
+            sys.path.insert(0, args.package)
         what, *rest = args.child
         if what == "warm":
             r = child_warm(int(rest[0]), Path(rest[1]))
         elif what == "traci":
             r = child_traci(rest[0], int(rest[1]), Path(rest[2]))
         else:
-            r = child(what, rest[0], int(rest[1]), Path(rest[2]))
+            r = child(what, rest[0], int(rest[1]), Path(rest[2]), Gate(args.gate))
         print(json.dumps(r))
         return 0
     import libsumo
@@ -519,23 +621,28 @@ def main(argv=None) -> int:
                 make_grid(d, junctions=junctions, vehicles_per_hour=vph, end_s=3000,
                           n_flows=flows or 60)
                 measure(["warm", str(size), str(d)])
-            modes = [("plain", "paper"), *(("ours", p) for p in PRESETS)]
-            if not args.no_traci:
-                modes += [("traci", p) for p in PRESETS]
+            # plain, ours and (--compare) before in lockstep; TraCI's children on their own
+            together = [("plain", "paper", None), *(("ours", p, None) for p in PRESETS)]
             if args.compare is not None:
-                modes += [("before", p) for p in PRESETS]
+                together += [("before", p, args.compare) for p in PRESETS]
+            alone = [] if args.no_traci else list(PRESETS)  # TraCI's presets
+            rounds = SIZES[size][5] // 2
             runs = defaultdict(list)
-            for rep in range(args.repeats):  # interleaved, the order rotating
-                for mode, preset in modes[rep % len(modes):] + modes[:rep % len(modes)]:
-                    if mode == "traci":
-                        r = measure(["traci", preset, str(size), str(d)])
-                    elif mode == "before":
-                        r = measure(["ours", preset, str(size), str(d)],
-                                    args.compare / "bench" / "controller_overhead.py")
-                    else:
-                        r = measure([mode, preset, str(size), str(d)])
+            for rep in range(args.repeats):
+                jobs = [(["ours" if mode == "before" else mode, preset, str(size), str(d)],
+                         package) for mode, preset, package in together]
+                shift = rep % len(jobs)  # who starts each round's turns rotates too
+                order = list(range(len(jobs)))[shift:] + list(range(len(jobs)))[:shift]
+                with tempfile.TemporaryDirectory() as lock_tmp:
+                    results = _Lockstep([jobs[i] for i in order], Path(lock_tmp)).run(rounds)
+                for i, r in zip(order, results):
+                    mode, preset, _ = together[i]
                     loads.append(r["load"])
                     runs[mode if mode == "plain" else f"{mode}_{preset}"].append(r)
+                for preset in alone[rep % 2:] + alone[:rep % 2]:
+                    r = measure(["traci", preset, str(size), str(d)])
+                    loads.append(r["load"])
+                    runs[f"traci_{preset}"].append(r)
             report_size(size, runs, targets)
             raw[size] = runs
     print(f"\nload average (1 min) during the runs: median {med(loads):.2f}, max {max(loads):.2f} "
