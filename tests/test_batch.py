@@ -520,3 +520,63 @@ def test_a_sweep_of_a_scenario_without_corridors_tabulates_each_run_once(tmp_pat
     for d in (tmp_path / "out" / "runs").iterdir():
         head = (d / "corridor_summary.csv").read_text().splitlines()
         assert head[0].startswith("corridor,count,") and len(head) == 1
+
+
+def _tables_run_by_run(root: Path, sw) -> pd.DataFrame:
+    """The results table as each run's own summary reads with pandas, row by row (the way
+    batch.tables built it before it parsed every summary at once)."""
+    rows = []
+    for spec in sw.runs:
+        res = root / "runs" / spec.run_id / "result.json"
+        if not res.is_file():
+            continue
+        rec = {"run_id": spec.run_id, "variant": spec.variant,
+               **{k: batch._cell(v) for k, v in spec.settings}}
+        stats = {k: json.loads(res.read_text())["stats"].get(k) for k in batch.STATS_COLUMNS}
+        path = root / "runs" / spec.run_id / "corridor_summary.csv"
+        summary = pd.read_csv(path) if path.read_text() else pd.DataFrame()
+        for c in summary.to_dict("records"):
+            rows.append({**rec, "corridor": c["corridor"],
+                         **{k: c.get(k) for k in batch.SUMMARY_COLUMNS}, **stats})
+        if summary.empty:
+            rows.append({**rec, "corridor": None, **stats})
+    cols = ["run_id", "variant", *sw.varied, "corridor", *batch.SUMMARY_COLUMNS,
+            *batch.STATS_COLUMNS]
+    return batch._numeric(pd.DataFrame(rows, columns=cols))
+
+
+def test_the_results_table_holds_each_runs_summary_as_it_reads_alone(small, tmp_path):
+    """One parse of every run's summary gives the rows, values and types that each file
+    parsed alone gives: several corridors, a name with a comma, quotes and a line break, an
+    empty summary, a summary lacking a column (an earlier commit's), a failed run."""
+    sw = sweep.load(small)
+    root = tmp_path / "out"
+    folder = batch.Folder(root)
+    for d in (folder.runs, folder.failed):
+        d.mkdir(parents=True)
+    head = "corridor," + ",".join(batch.SUMMARY_COLUMNS) + ",routed,warning\n"
+    bodies = [
+        head + "main,3,1000.0,2.5,37.2,37.1,38.0,38.5,26.9,3,\n"
+               '"side, ""B""\nlane",2,450.5,4.0,20.25,20.25,21.0,21.0,22.2,2,slow\n',
+        "",  # a run without corridors, as earlier commits wrote it
+        "corridor," + ",".join(c for c in batch.SUMMARY_COLUMNS if c != "p95_s") + "\n"
+        "main,1,1000.0,2.5,36.9,36.9,36.9,26.95\n",
+    ]
+    specs = list(sw.runs)
+    for k, (spec, body) in enumerate(zip(specs, bodies)):
+        d = folder.runs / spec.run_id
+        d.mkdir()
+        (d / "corridor_summary.csv").write_text(body)
+        stats = {"departed": 3 + k, "arrived": 3, "teleports": k % 2, "collisions": 0}
+        (d / "result.json").write_text(json.dumps({"started_at": 0.0, "finished_at": 2.0,
+                                                   "startup_s": 0.1, "stats": stats}))
+    (folder.failed / f"{specs[3].run_id}.json").write_text(
+        json.dumps({"error": "SUMO failed", "duration_s": 1.0}))
+    manifest, results = batch.tables(root, sw)
+    expected = _tables_run_by_run(root, sw)
+    pd.testing.assert_frame_equal(results, expected)
+    assert list(results["run_id"]) == [specs[0].run_id] * 2 + [specs[1].run_id, specs[2].run_id]
+    assert results["corridor"].iloc[1] == 'side, "B"\nlane'
+    assert np.isnan(results["p95_s"].iloc[3]) and results["p95_s"].iloc[0] == 38.5
+    assert list(manifest["status"]) == ["ok", "ok", "ok", "failed"]
+    assert pd.read_csv(root / "results.csv").shape == results.shape

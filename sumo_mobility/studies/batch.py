@@ -29,8 +29,10 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import csv
 import errno
 import hashlib
+import io
 import json
 import logging
 import os
@@ -709,7 +711,7 @@ def _cell(v):
 def tables(root: Path, sw: swp.Sweep) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Manifest and results of the sweep's runs as they are on disk; both are written."""
     folder = Folder(root)
-    man, rows = [], []
+    man, done, summaries = [], [], []
     for spec in sw.runs:
         settings = {k: _cell(v) for k, v in spec.settings}
         rec = {"run_id": spec.run_id, "variant": spec.variant, **settings}
@@ -720,13 +722,9 @@ def tables(root: Path, sw: swp.Sweep) -> tuple[pd.DataFrame, pd.DataFrame]:
             man.append({**rec, "status": "ok",
                         "duration_s": r["finished_at"] - r["started_at"],
                         "startup_s": r["startup_s"], "error": ""})
-            stats = {k: r["stats"].get(k) for k in STATS_COLUMNS}
-            summary = _read_summary(folder.runs / spec.run_id / "corridor_summary.csv")
-            for c in summary.to_dict("records"):
-                rows.append({**rec, "corridor": c["corridor"],
-                             **{k: c.get(k) for k in SUMMARY_COLUMNS}, **stats})
-            if summary.empty:  # a scenario without corridors: the run's statistics alone
-                rows.append({**rec, "corridor": None, **stats})
+            done.append({_RUN: len(done), **rec,
+                         **{k: r["stats"].get(k) for k in STATS_COLUMNS}})
+            summaries.append(folder.runs / spec.run_id / "corridor_summary.csv")
         elif fail.is_file():
             f = json.loads(fail.read_text())
             man.append({**rec, "status": "failed", "duration_s": f.get("duration_s"),
@@ -736,7 +734,10 @@ def tables(root: Path, sw: swp.Sweep) -> tuple[pd.DataFrame, pd.DataFrame]:
                         "error": ""})
     manifest = _numeric(pd.DataFrame(man))
     cols = ["run_id", "variant", *sw.varied, "corridor", *SUMMARY_COLUMNS, *STATS_COLUMNS]
-    results = _numeric(pd.DataFrame(rows, columns=cols))
+    # a row per corridor of each run (its statistics repeated), or one with no corridor
+    runs = pd.DataFrame(done, columns=[_RUN, "run_id", "variant", *sw.varied, *STATS_COLUMNS])
+    rows = runs.merge(_read_summaries(summaries), on=_RUN, how="left", sort=False)
+    results = _numeric(rows[cols].reset_index(drop=True))
     manifest.to_csv(root / "manifest.csv", index=False)
     write_json(root / "manifest.json", {"sweep": sw.name, "versions": provenance.versions(),
                                         "runs": manifest.to_dict("records")})
@@ -746,13 +747,31 @@ def tables(root: Path, sw: swp.Sweep) -> tuple[pd.DataFrame, pd.DataFrame]:
     return manifest, results
 
 
-def _read_summary(path: Path) -> pd.DataFrame:
-    """A run's corridor summary; an empty file (a run without corridors, as earlier
-    commits wrote it) is an empty table."""
-    try:
-        return pd.read_csv(path)
-    except pd.errors.EmptyDataError:
-        return pd.DataFrame(columns=["corridor", *SUMMARY_COLUMNS])
+#: the results' column of a run's position among the complete runs, while they are joined
+_RUN = "__run"
+
+
+def _read_summaries(paths: list[Path]) -> pd.DataFrame:
+    """The corridor summaries of runs ``paths`` (the columns the results keep, and ``_RUN``:
+    the run's position in ``paths``) as one table: their records copied as text into one CSV,
+    parsed by one ``read_csv`` (one parse of a few lines each would cost more than the
+    reading).  An empty file (a run without corridors, as earlier commits wrote it) and a
+    column a run's file lacks (an earlier commit's) are empty values."""
+    keep = ("corridor", *SUMMARY_COLUMNS)
+    buf = io.StringIO()
+    out = csv.writer(buf, lineterminator="\n")
+    out.writerow((_RUN, *keep))
+    for k, path in enumerate(paths):
+        with open(path, newline="", encoding="utf-8") as fh:
+            records = csv.reader(fh)
+            header = next(records, None)
+            if header is None:
+                continue
+            at = [header.index(c) if c in header else None for c in keep]
+            for rec in records:
+                out.writerow((k, *("" if i is None else rec[i] for i in at)))
+    buf.seek(0)
+    return pd.read_csv(buf, dtype={_RUN: "int64"})
 
 
 def _numeric(df: pd.DataFrame) -> pd.DataFrame:
