@@ -146,3 +146,64 @@ def test_the_cli_forks_runs_from_a_server_unless_told_not_to(flag, servers, tmp_
     assert len(made) == servers
     m = pd.read_csv(out / "manifest.csv")
     assert list(m["status"]) == ["ok"] and (m["startup_s"] > 0).all()
+
+
+SERVER_HOOK = """\
+import os, sys
+if "sumo_mobility.studies.forkserver" in open("/proc/self/cmdline").read().split("\\0"):
+    print("the server's imports say this", file=sys.stderr, flush=True)
+    if os.environ.get("SERVER_FAILS"):
+        os._exit(7)
+"""
+
+
+@pytest.fixture
+def server_hook(tmp_path, monkeypatch):
+    """A sitecustomize that has the fork server (only) write to stderr as it imports."""
+    (tmp_path / "hook").mkdir()
+    (tmp_path / "hook" / "sitecustomize.py").write_text(SERVER_HOOK)
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(
+        [str(tmp_path / "hook"), *filter(None, [os.environ.get("PYTHONPATH")])]))
+    return tmp_path
+
+
+def test_a_server_started_before_its_folder_is_known_logs_there_all_it_said(server_hook):
+    """A batch starts its server before it has loaded the sweep (the server's imports and
+    the loading overlap): what the server writes to stderr until the folder is known comes
+    down a pipe, and log_to puts it, and what follows, in the folder's file."""
+    log = server_hook / "forkserver.txt"
+    s = forkserver.ForkServer(env={**batch._one_thread_env(), **os.environ}, wait=False)
+    try:
+        s.log_to(log)
+        s.wait_ready()
+        assert s.ready and s.libsumo_loaded is False and s.startup_s > 0
+    finally:
+        s.close()
+    assert s.proc.returncode == 0
+    assert "the server's imports say this" in log.read_text()
+
+
+def test_a_server_that_dies_as_it_imports_is_named_and_the_runs_start_as_processes(
+        server_hook, monkeypatch, caplog):
+    monkeypatch.setenv("SERVER_FAILS", "1")
+    sw = _sweep(server_hook / "two.toml", '[grid]\n"sumo.seed" = [1, 2]\n')
+    r = batch.run_batch(sw, server_hook / "out", jobs=2)
+    assert r.complete and r.fork_server_s is None
+    assert "the fork server did not start: the server's imports say this" in caplog.text
+    assert "each run starts a Python process of its own" in caplog.text
+
+
+def test_a_sweep_that_does_not_load_ends_the_server_it_started(tmp_path, monkeypatch):
+    made = []
+
+    def kept(**kw):
+        made.append(forkserver.ForkServer(**kw))
+        return made[-1]
+
+    monkeypatch.setattr(batch, "ForkServer", kept)
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "bad"\nbase = "no_such_scenario.toml"\n')
+    with pytest.raises(Exception, match="no_such_scenario"):
+        batch.run_batch(bad, tmp_path / "out", jobs=1)
+    assert len(made) == 1 and made[0].proc.returncode is not None
+    assert not (tmp_path / "out").exists()

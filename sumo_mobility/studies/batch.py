@@ -470,9 +470,25 @@ def run_batch(sweep, out=None, *, jobs: int | None = None, scheduler: str | None
     ``fork_server=False`` a fresh Python process, as Dask workers start theirs.
     """
     check_jobs(jobs)
-    sw = sweep if isinstance(sweep, swp.Sweep) else swp.load(sweep, set_values)
-    folder = Folder((Path(out) if out is not None else Path("out") / sw.name).resolve())
-    folder.prepare(resume, any_version)  # from here the folder is locked: see finally
+    # the fork server imports while the sweep loads (its folder is known only then); it
+    # starts here, in the thread that waits for the whole batch: it dies with this thread
+    server = _fork_server() if fork_server and not scheduler else None
+    try:
+        sw = sweep if isinstance(sweep, swp.Sweep) else swp.load(sweep, set_values)
+        folder = Folder((Path(out) if out is not None else Path("out") / sw.name).resolve())
+        folder.prepare(resume, any_version)  # from here the folder is locked: see finally
+        if server is not None:
+            server.log_to(folder.work / "forkserver.txt")
+        return _run_batch(sw, folder, jobs, scheduler, progress, connect_timeout_s, server)
+    finally:
+        if server is not None:
+            server.close()
+
+
+def _run_batch(sw: swp.Sweep, folder: Folder, jobs, scheduler, progress: bool,
+               connect_timeout_s: float, server: ForkServer | None) -> BatchResult:
+    """run_batch's runs in ``folder``, prepared (and locked: unlocked here, whatever
+    happens)."""
     try:
         write_json(folder.root / "plan.json", {"sweep": sw.name, "source": str(sw.source),
                                                "varied": list(sw.varied),
@@ -493,7 +509,7 @@ def run_batch(sweep, out=None, *, jobs: int | None = None, scheduler: str | None
             else:
                 server_s = _run_here(todo, folder,
                                      jobs if jobs is not None else os.cpu_count() or 1,
-                                     sw.timeout_s, sw.stall_s, bar, fork_server)
+                                     sw.timeout_s, sw.stall_s, bar, server)
         finally:
             bar.close()
         manifest, results = tables(folder.root, sw)
@@ -521,13 +537,19 @@ def _check_free_space(root: Path) -> None:
 
 
 def _run_here(todo, folder: Folder, jobs: int, timeout_s, stall_s, bar,
-              fork_server: bool = True) -> float | None:
-    """The runs on this machine, ``jobs`` at a time; returns the fork server's start-up
-    [s] (None: none was used)."""
+              server: ForkServer | None) -> float | None:
+    """The runs on this machine, ``jobs`` at a time, forked by ``server`` (None: each a
+    process of its own); returns the fork server's start-up [s] (None: none was used)."""
     check_jobs(jobs)
     children = Children()
-    # started here, in the thread that waits for the whole batch: it dies with this thread
-    server = _fork_server(folder) if fork_server and todo else None
+    if server is not None and todo:
+        try:
+            server.wait_ready()
+        except ForkServerError as exc:
+            log.warning("%s; each run starts a Python process of its own instead", exc)
+            server = None
+    if not todo:
+        return None
     try:
         with ThreadPoolExecutor(max_workers=jobs) as pool:  # threads that wait on processes
             futures = {}
@@ -549,17 +571,17 @@ def _run_here(todo, folder: Folder, jobs: int, timeout_s, stall_s, bar,
                 raise
     finally:
         if server is not None:
-            server.close()
+            server.close()  # its runs have all ended: the batch's tables come next
     return server.startup_s if server is not None else None
 
 
-def _fork_server(folder: Folder) -> ForkServer | None:
-    """The batch's fork server (Linux), or None: its runs then start as processes of their
-    own, as before (and as on Dask)."""
+def _fork_server() -> ForkServer | None:
+    """The batch's fork server (Linux), started and not waited for, or None: its runs then
+    start as processes of their own, as before (and as on Dask)."""
     if not sys.platform.startswith("linux"):
         return None
     try:
-        return ForkServer(env=_one_thread_env(), stderr_path=folder.work / "forkserver.txt")
+        return ForkServer(env=_one_thread_env(), wait=False)
     except ForkServerError as exc:
         log.warning("%s; each run starts a Python process of its own instead", exc)
         return None

@@ -126,6 +126,9 @@ def serve(parent: int) -> int:
             while b"\n" in buf:
                 line, buf = buf.split(b"\n", 1)
                 req = json.loads(line)
+                if "log" in req:  # the batch's folder is known now: stderr goes there
+                    _log_to(req["log"])
+                    continue
                 if "kill" in req:
                     if req["kill"] in live:
                         with contextlib.suppress(ProcessLookupError):
@@ -149,6 +152,21 @@ def serve(parent: int) -> int:
         for pid in list(live):
             with contextlib.suppress(ChildProcessError):
                 os.waitpid(pid, 0)
+
+
+def _log_to(path: str) -> None:
+    """The server's stderr (and its stdout, which imports may print to) into file ``path``,
+    from its pipe to the batch; the batch has written what came down the pipe before."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+    except OSError as exc:  # the pipe stays: the batch keeps reading it
+        print(f"fork server: can't write its log to {path}: {exc}", file=sys.stderr)
+        return
+    os.dup2(fd, 2)
+    os.dup2(fd, 1)
+    os.close(fd)
 
 
 def _reap(live: set[int]) -> None:
@@ -229,45 +247,93 @@ class Run:
 
 
 class ForkServer:
-    """The server as the batch holds it: started (and waited for) at construction, one
-    :meth:`start` per run, :meth:`close` at the end of the batch.  Start it from the
-    thread that lives as long as the batch: it dies with that thread (PDEATHSIG)."""
+    """The server as the batch holds it: started at construction, waited for there or (with
+    ``wait=False``) at :meth:`wait_ready` or the first :meth:`start`, one :meth:`start` per
+    run, :meth:`close` at the end of the batch.  Start it from the thread that lives as long
+    as the batch: it dies with that thread (PDEATHSIG).
 
-    def __init__(self, env: dict | None = None, stderr_path: Path | None = None):
-        t0 = time.perf_counter()
+    ``stderr_path``: the server's stderr; None: a pipe read here, until :meth:`log_to` names
+    the file (a batch starts its server before it knows its folder, so that the server's
+    imports overlap with the sweep's loading)."""
+
+    def __init__(self, env: dict | None = None, stderr_path: Path | None = None,
+                 wait: bool = True):
+        self._t0 = time.perf_counter()
         self._err = open(stderr_path, "wb") if stderr_path is not None else None
+        self._early = bytearray()  # what the pipe brought before log_to (the last bytes)
         try:
             self.proc = subprocess.Popen(
                 [sys.executable, "-m", "sumo_mobility.studies.forkserver", str(os.getpid())],
                 stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                stderr=self._err if self._err is not None else subprocess.DEVNULL,
+                stderr=self._err if self._err is not None else subprocess.PIPE,
                 env=env, start_new_session=True, cwd=os.path.abspath(os.sep))
         except OSError as exc:
             self._close_err()
             raise ForkServerError(f"the fork server could not start: {exc}") from exc
         self._lock = threading.Lock()  # the runs' state
         self._wlock = threading.Lock()  # the pipe to the server (never under _lock)
+        self._rlock = threading.Lock()  # the wait for its readiness
+        self._elock = threading.Lock()  # its stderr, while it comes down the pipe
         self._next = 0
         self._waiting: dict[int, Run] = {}  # request id -> run not yet forked
         self._live: dict[int, Run] = {}  # pid -> run not yet reaped
         self.alive = True
-        try:
-            line = self._ready_line()
-        except BaseException:  # Ctrl-C while it imports: it goes with the batch
-            self.proc.kill()
-            self.proc.wait()
-            self._close_err()
-            raise
-        try:
-            hello = json.loads(line)
-            self.pid, self.threads = hello["ready"], hello["threads"]
-            self.libsumo_loaded = hello["libsumo_loaded"]
-        except (ValueError, KeyError, TypeError):
-            self.close()
-            raise ForkServerError(f"the fork server did not start: {self._said(line)}"
-                                  ) from None
-        self.startup_s = time.perf_counter() - t0
-        threading.Thread(target=self._read, name="forkserver-reader", daemon=True).start()
+        self.ready = False
+        self.startup_s: float | None = None
+        self._drainer = None
+        if self._err is None:
+            self._drainer = threading.Thread(target=self._drain, name="forkserver-stderr",
+                                             daemon=True)
+            self._drainer.start()
+        if wait:
+            self.wait_ready()
+
+    def wait_ready(self) -> None:
+        """Wait for the server to have imported everything (once); :class:`ForkServerError`
+        if it did not start."""
+        with self._rlock:
+            if self.ready:
+                return
+            if not self.alive:
+                raise ForkServerError("the fork server is gone")
+            try:
+                line = self._ready_line()
+            except BaseException:  # Ctrl-C while it imports: it goes with the batch
+                self._kill()
+                raise
+            try:
+                hello = json.loads(line)
+                self.pid, self.threads = hello["ready"], hello["threads"]
+                self.libsumo_loaded = hello["libsumo_loaded"]
+            except (ValueError, KeyError, TypeError):
+                self._kill()  # and what it said read to the end
+                raise ForkServerError(f"the fork server did not start: {self._said(line)}"
+                                      ) from None
+            self.startup_s = time.perf_counter() - self._t0
+            self.ready = True
+            threading.Thread(target=self._read, name="forkserver-reader", daemon=True).start()
+
+    def log_to(self, path: Path) -> None:
+        """From now on the server's stderr goes to file ``path``, after what came before."""
+        with self._elock:
+            if self._err is not None:
+                return
+            self._err = open(path, "ab")
+            self._err.write(self._early)
+            self._err.flush()
+        self._write({"log": str(path)})
+
+    def _drain(self) -> None:
+        """The server's stderr while it is a pipe: kept (the last 64 KiB) until log_to names
+        a file, then written there."""
+        for chunk in iter(lambda: self.proc.stderr.read1(65536), b""):
+            with self._elock:
+                if self._err is not None and not self._err.closed:
+                    self._err.write(chunk)
+                    self._err.flush()
+                else:
+                    self._early += chunk
+                    del self._early[:-65536]
 
     def _ready_line(self) -> bytes:
         fd = self.proc.stdout.fileno()
@@ -275,10 +341,11 @@ class ForkServer:
         return self.proc.stdout.readline() if ready else b""
 
     def _said(self, line: bytes) -> str:
-        err = b""
+        err = bytes(self._early)
         if self._err is not None:
-            with contextlib.suppress(OSError):
-                self._err.flush()
+            with contextlib.suppress(OSError, ValueError):
+                if not self._err.closed:
+                    self._err.flush()
                 err = Path(self._err.name).read_bytes()
         tail = " | ".join(err.decode(errors="replace").strip().splitlines()[-3:])
         return tail or line.decode(errors="replace").strip() or "no answer"
@@ -286,6 +353,7 @@ class ForkServer:
     def start(self, argv: list[str]) -> Run:
         """Fork a run of ``argv`` (SPEC, OUT, DISPATCHED_AT); :class:`ForkServerError` if
         the server is gone."""
+        self.wait_ready()
         run = Run(self)
         with self._lock:
             if not self.alive:
@@ -349,7 +417,11 @@ class ForkServer:
             self._waiting.clear()
 
     def close(self) -> None:
-        """End the server (its runs with it) and wait for it."""
+        """End the server (its runs with it) and wait for it; one still importing is killed
+        (nothing of it is needed)."""
+        if not self.ready:
+            self._kill()
+            return
         with self._wlock, contextlib.suppress(OSError, ValueError):
             self.proc.stdin.close()
         try:
@@ -359,10 +431,20 @@ class ForkServer:
             self.proc.wait()
         self._close_err()
 
+    def _kill(self) -> None:
+        self.alive = False
+        self.proc.kill()
+        self.proc.wait()
+        with self._wlock, contextlib.suppress(OSError, ValueError):
+            self.proc.stdin.close()
+        if self._drainer is not None:  # its pipe ends with it: what it said is all read
+            self._drainer.join(timeout=READY_TIMEOUT_S)
+        self._close_err()
+
     def _close_err(self) -> None:
-        if self._err is not None:
-            self._err.close()
-            self._err = None
+        with self._elock:
+            if self._err is not None:
+                self._err.close()
 
 
 def main(argv=None) -> int:
