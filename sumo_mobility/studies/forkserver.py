@@ -453,4 +453,9 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    rc = main()
+    # the server holds nothing to write back: no interpreter teardown of every module it
+    # imported (a tenth of a second the batch would wait for at its end)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(rc)
