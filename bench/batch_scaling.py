@@ -29,10 +29,11 @@ runs per second now/before paired by repeat (no target).  Last, the cost of a fo
 process that holds what the fork server imports (the fork, and the fork with the child's
 exit and its reaping; medians of 20), which every run pays.
 
-``TARGET startup_per_run`` is the larger of the 1- and 2-process medians; ``TARGET
-speedup_2_processes`` is the median over the repeats of (runs/s on 2) / (runs/s on 1), the
-two batches of one repeat being neighbours in time.  A target missed within the spread is
-reported as missed.
+A target missed within the spread is reported as missed, so each ``TARGET`` line gives the
+worst repeat: ``startup_per_run`` the largest of the batches' median start-ups (1 and 2
+processes), ``speedup_2_processes`` the smallest of the repeats' (runs/s on 2) / (runs/s
+on 1), the two batches of one repeat being neighbours in time (their order alternating from
+repeat to repeat).  The medians are printed above them.
 """
 
 from __future__ import annotations
@@ -167,13 +168,17 @@ def main(argv=None) -> int:
     if args.spawn_runs:
         configs.append(("spawn", 1, args.spawn_runs))
     res: dict = {c: [] for c in configs + before}
+    # the 1- and 2-process batches of a checkout run next to each other, so that the speed-up
+    # is paired within half a minute; the pairs (and the spawn batch) rotate, and within a
+    # pair the order alternates
+    units = [configs[:2]] + ([before] if before else []) + [[c] for c in configs[2:]]
     t_all = time.perf_counter()
     for rep in range(args.repeats):
-        every = configs + before
-        k = rep % len(every)
-        for c in every[k:] + every[:k]:  # the order rotates from repeat to repeat
-            tree = str(args.compare.resolve()) if len(c) == 4 else None
-            res[c].append(one(*c[:3], args, tree))
+        k = rep % len(units)
+        for unit in units[k:] + units[:k]:
+            for c in (unit if rep % 2 == 0 else unit[::-1]):
+                tree = str(args.compare.resolve()) if len(c) == 4 else None
+                res[c].append(one(*c[:3], args, tree))
     print(f"{Path(args.scenario).name}, {args.end_s:g} s simulated per run; {os.cpu_count()} "
           f"cores; {args.repeats} interleaved fresh-process repeats of each batch; "
           f"medians [min-max] over the repeats; {time.perf_counter() - t_all:.0f} s in all")
@@ -201,11 +206,11 @@ def main(argv=None) -> int:
             print(f"      fork server start-up {statistics.median(srv):.2f} s {spread(srv)}, "
                   f"once per batch")
     one_c, two_c = configs[0], configs[1]
-    startup = max(med_startup[one_c], med_startup[two_c])
     speedups = [b / a for a, b in zip(rps[one_c], rps[two_c])]
     speedup = statistics.median(speedups)
     st_all = [statistics.median(r["startup_s"]) for c in (one_c, two_c) for r in res[c]]
-    print(f"speed-up on 2 processes, per repeat: {', '.join(f'{x:.2f}' for x in speedups)}")
+    print(f"speed-up on 2 processes, per repeat: {', '.join(f'{x:.2f}' for x in speedups)}; "
+          f"median {speedup:.2f}")
     if before:
         was = [b / a for a, b in zip(rps[before[0]], rps[before[1]])]
         print(f"  before: {', '.join(f'{x:.2f}' for x in was)}")
@@ -219,12 +224,12 @@ def main(argv=None) -> int:
     print(f"a fork of a process holding the fork server's imports ({cost['rss_mb']:.0f} MB "
           f"resident): {cost['fork_s'] * 1e3:.1f} ms, with the child's exit and its reaping "
           f"{cost['whole_s'] * 1e3:.1f} ms (medians of 20)")
-    met_st = max(st_all) <= STARTUP_TARGET if startup <= STARTUP_TARGET else False
-    met_sp = min(speedups) >= SPEEDUP_TARGET if speedup >= SPEEDUP_TARGET else False
-    print(f"TARGET startup_per_run: measured {startup:.3f} s, target {STARTUP_TARGET} s, "
-          f"{'met' if met_st else 'missed'}")
-    print(f"TARGET speedup_2_processes: measured {speedup:.2f}, target {SPEEDUP_TARGET}, "
-          f"{'met' if met_sp else 'missed'}")
+    # a target missed within the spread is missed: each line gives the worst repeat (the
+    # median is printed above)
+    print(f"TARGET startup_per_run: measured {max(st_all):.3f} s, target {STARTUP_TARGET} s, "
+          f"{'met' if max(st_all) <= STARTUP_TARGET else 'missed'}")
+    print(f"TARGET speedup_2_processes: measured {min(speedups):.2f}, target {SPEEDUP_TARGET}, "
+          f"{'met' if min(speedups) >= SPEEDUP_TARGET else 'missed'}")
     return 0
 
 
