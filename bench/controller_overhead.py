@@ -8,7 +8,9 @@ Each size is a generated signalised grid, warmed up once by plain stepping and s
 SUMO's ``saveState``; every measurement then runs in a fresh process of its own (libsumo is
 one simulation per process) that loads that state, settles a few steps and times K steps:
 
-(a) plain    libsumo.simulationStep() alone
+(a) plain    libsumo.simulationStep() alone; and a second plain process beside it, which
+             shows how far two identical processes differ (the noise under every paired
+             ratio; printed, no target)
 (b) ours     sumo_mobility's controller, driver pedal, for the paper preset (the model drives:
              setSpeed) and for the default physical mode (SUMO drives: energy booked, speed
              factors sent on entering an edge)
@@ -26,7 +28,7 @@ command's cost times the commands the controller sends per vehicle-step.  The od
 give the per-stage profile (perf_counter around each of the controller's stage methods) and
 (a) is timed on the same odd steps.
 
-Each repeat runs (a), the two (b) and, with ``--compare``, the other checkout's two (b) in
+Each repeat runs both (a), the two (b) and, with ``--compare``, the other checkout's two (b) in
 lockstep: fresh processes alive at once, each loaded and settled, that take turns round by
 round (a round is two steps: the timed one and the next), the order rotating, so that the
 machine's swings, which last from a fraction of a second to minutes, hit every mode alike and
@@ -71,6 +73,8 @@ PRESETS = ("paper", "physical")
 TARGET_RATIO = {1000: 1.15, 5000: 1.10, 20000: 1.15}
 TARGET_FLOOR_X = 1.5
 TARGET_ARRAY_BYTES = 2048
+#: the child each lockstep mode runs (the others run their own name)
+_CHILD_MODE = {"before": "ours", "plain_again": "plain"}
 #: the longest a lockstep child may take to load, settle or run one round [s]
 LOCKSTEP_TIMEOUT_S = 900
 #: the controller's stage methods the profile times, grouped as printed (µs per vehicle)
@@ -504,6 +508,10 @@ def report_size(size: int, runs: dict, targets: list) -> None:
           f"{med([r['running'] for r in plain]):.0f}, peak RSS "
           f"{med([r['rss'] for r in plain]) / med([r['running'] for r in plain]) / 1024:.1f} "
           f"KiB per running vehicle")
+    if runs.get("plain_again"):
+        aa = [b["step_s"] / p["step_s"] for b, p in zip(runs["plain_again"], plain)]
+        print(f"    a second plain process in the same lockstep, paired by repeat: "
+              f"{med(aa):.3f} {spread(aa)} (how far two identical processes differ)")
     for preset in PRESETS:
         ours, traci = runs[f"ours_{preset}"], runs.get(f"traci_{preset}", [])
         b = [r["step_s"] * 1e3 for r in ours]
@@ -622,15 +630,18 @@ def main(argv=None) -> int:
                           n_flows=flows or 60)
                 measure(["warm", str(size), str(d)])
             # plain, ours and (--compare) before in lockstep; TraCI's children on their own
-            together = [("plain", "paper", None), *(("ours", p, None) for p in PRESETS)]
+            # a second plain process beside the first: how far two identical processes
+            # differ, the noise under every paired ratio (printed, no target)
+            together = [("plain", "paper", None), ("plain_again", "paper", None),
+                        *(("ours", p, None) for p in PRESETS)]
             if args.compare is not None:
                 together += [("before", p, args.compare) for p in PRESETS]
             alone = [] if args.no_traci else list(PRESETS)  # TraCI's presets
             rounds = SIZES[size][5] // 2
             runs = defaultdict(list)
             for rep in range(args.repeats):
-                jobs = [(["ours" if mode == "before" else mode, preset, str(size), str(d)],
-                         package) for mode, preset, package in together]
+                jobs = [([_CHILD_MODE.get(mode, mode), preset, str(size), str(d)], package)
+                        for mode, preset, package in together]
                 shift = rep % len(jobs)  # who starts each round's turns rotates too
                 order = list(range(len(jobs)))[shift:] + list(range(len(jobs)))[:shift]
                 with tempfile.TemporaryDirectory() as lock_tmp:
@@ -638,7 +649,7 @@ def main(argv=None) -> int:
                 for i, r in zip(order, results):
                     mode, preset, _ = together[i]
                     loads.append(r["load"])
-                    runs[mode if mode == "plain" else f"{mode}_{preset}"].append(r)
+                    runs[mode if mode.startswith("plain") else f"{mode}_{preset}"].append(r)
                 for preset in alone[rep % 2:] + alone[:rep % 2]:
                     r = measure(["traci", preset, str(size), str(d)])
                     loads.append(r["load"])
