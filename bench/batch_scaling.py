@@ -182,14 +182,14 @@ def main(argv=None) -> int:
     print(f"{Path(args.scenario).name}, {args.end_s:g} s simulated per run; {os.cpu_count()} "
           f"cores; {args.repeats} interleaved fresh-process repeats of each batch; "
           f"medians [min-max] over the repeats; {time.perf_counter() - t_all:.0f} s in all")
-    med_startup, rps = {}, {}
+    rps = {}
     for c in configs + before:
         mode, jobs, runs = c[:3]
         rs = res[c]
         st = [statistics.median(r["startup_s"]) for r in rs]
         rate = [r["runs"] / r["wall_s"] for r in rs]
         loads = [x for r in rs for x in r["load"]]
-        med_startup[c], rps[c] = statistics.median(st), rate
+        rps[c] = rate
         srv = [r["server_s"] for r in rs if r["server_s"] is not None]
         what = "fork server" if mode == "fork" else "spawn (a fresh Python per run)"
         if len(c) == 4:
